@@ -1,0 +1,48 @@
+cmake_minimum_required(VERSION 3.25)
+project(footmbs VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+
+option(FOOTMBS_SANITIZE "Build with AddressSanitizer + UndefinedBehaviorSanitizer" OFF)
+option(FOOTMBS_FUZZ "Build libFuzzer targets (needs clang)" OFF)
+option(FOOTMBS_BENCH "Build the benchmarks" ON)
+
+if(FOOTMBS_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+add_compile_options(-Wall -Wextra -Wno-unused-parameter)
+
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(nlohmann_json 3.10 REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(Simbody REQUIRED)
+find_package(Catch2 2 REQUIRED)
+
+# Source root on the include path so that includes name the pipeline stage:
+# #include "generator/model/Model.h".
+include_directories(${CMAKE_SOURCE_DIR})
+
+# Where the CLI and tests find the project's own data files (schemas, anatomy, loads).
+add_compile_definitions(FOOTMBS_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+
+add_subdirectory(generator)
+add_subdirectory(targets)
+add_subdirectory(loads)
+add_subdirectory(verify)
+add_subdirectory(reports)
+add_subdirectory(cli)
+
+enable_testing()
+add_subdirectory(tests)
+if(FOOTMBS_BENCH)
+  add_subdirectory(bench)
+endif()

@@ -1,0 +1,14 @@
+# Shared input/output infrastructure and the compiled model.
+add_library(fmbs_common STATIC
+  common/InputError.cpp
+  common/FileIO.cpp
+  common/Json.cpp)
+target_link_libraries(fmbs_common PUBLIC nlohmann_json::nlohmann_json)
+
+add_library(fmbs_model STATIC
+  model/Model.cpp
+  model/ModelJson.cpp)
+target_link_libraries(fmbs_model PUBLIC fmbs_common Eigen3::Eigen)
+
+# The anatomy compiler: parse -> validate -> derive -> compile.
+# (stage sources are added here by the generator work)

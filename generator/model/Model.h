@@ -1,0 +1,122 @@
+#pragma once
+// The compiled model: the single, immutable input of every engine (Simbody, our ABA,
+// our CRBA/RNEA). Everything is SI (m, kg, s, N, rad). Engines keep their per-call
+// scratch apart from this (Model/Data split), so one Model may serve many threads.
+//
+// Frames (monogram notation, as in Simbody and Drake):
+//   G  the model (ground) frame. x forward along the first ray (heel -> 1st metatarsal
+//      head), y lateral (towards the 5th ray of this right foot), z down, along gravity.
+//   B  each body's frame. Its origin Bo is the connection point of the body's parent
+//      joint; its axes are parallel to G when every joint angle is 0.
+//   J  a joint's point Jo, fixed in the parent body P at p_PoJo_P and coincident with the
+//      child's origin Co. A revolute joint turns C about axis_P through Jo:
+//      X_PC(q) = (R(axis_P, q), p_PoJo_P).
+// Hence at q = 0 every body's orientation is identity in G, and p_GoBo_G is the sum of
+// the p_PoJo_P along the path from ground.
+#include <Eigen/Core>
+#include <map>
+#include <string>
+#include <vector>
+
+namespace footmbs {
+
+using Vec3 = Eigen::Vector3d;
+using Mat3 = Eigen::Matrix3d;
+
+// Index of the ground (the fixed world) wherever a body index is expected.
+constexpr int kGround = -1;
+
+enum class JointType { Revolute, Weld, Free };
+const char* toString(JointType t);
+
+// Geometry kept for drawings and reports; mass properties are already folded into the
+// body's totals.
+struct Part {
+  std::string name;        // e.g. "talus cuboid", "metatarsal 3 + toe 3"
+  std::string kind;        // "cuboid" | "hollow_cylinder" | "point_mass"
+  double mass = 0;         // kg
+  Vec3 p_BoPcm_B = Vec3::Zero();  // part centre in B
+  Mat3 R_BP = Mat3::Identity();   // part axes in B (cuboid: x length, y width, z height;
+                                  // cylinder: x along its axis)
+  Vec3 size = Vec3::Zero();       // cuboid: length, width, height; cylinder: length, r_outer, r_inner
+  Mat3 I_Pcm_P = Mat3::Zero();    // part's own inertia about its centre, in its own axes
+};
+
+struct Body {
+  std::string name;
+  int parent_joint = -1;          // index into Model::joints
+  double mass = 0;                // kg
+  Vec3 p_BoBcm_B = Vec3::Zero();  // centre of mass in B, m
+  Mat3 I_Bcm_B = Mat3::Zero();    // inertia about the centre of mass, in B, kg m^2
+  std::vector<Part> parts;
+  // Provenance: derived quantity ("mass", "p_BoBcm_B", "I_Bcm_B", ...) -> the JSON
+  // pointers in the anatomy file that produced it.
+  std::map<std::string, std::vector<std::string>> derived_from;
+};
+
+// One of the two (or more) estimates an averaged axis was made from.
+struct AxisEstimate {
+  std::string source;
+  Vec3 direction_G = Vec3::Zero();  // unit, after sign alignment
+};
+
+struct Joint {
+  std::string name;
+  JointType type = JointType::Revolute;
+  int parent = kGround;           // body index, or kGround
+  int child = -1;                 // body index
+  Vec3 p_PoJo_P = Vec3::Zero();   // joint point in the parent frame, m
+  Vec3 axis_P = Vec3::UnitZ();    // revolute axis in P (= in C): unit, or zero only when
+                                  // degenerate_axis is set (thesis reproduction)
+  bool degenerate_axis = false;
+  double stiffness = 0;           // N m / rad, about q_rest
+  double damping = 0;             // N m s / rad
+  double q_rest = 0;              // rad
+  std::vector<AxisEstimate> estimates;   // empty for single axes
+  double estimate_angle = 0;      // rad, largest angle between estimates
+  std::map<std::string, std::vector<std::string>> derived_from;
+
+  // Filled by Model::finalize(): offsets into q (positions) and v (speeds).
+  int q_index = 0, v_index = 0;
+  int nq() const { return type == JointType::Revolute ? 1 : type == JointType::Free ? 7 : 0; }
+  int nv() const { return type == JointType::Revolute ? 1 : type == JointType::Free ? 6 : 0; }
+};
+
+// Scott & Winter's sole tissue under one contact site: a nonlinear spring and damper,
+// F = j eps^k + l eps^m |deps/dt|^n (see TissueLaw.h for signs and limits).
+struct ContactSite {
+  std::string name;
+  int body = -1;
+  Vec3 p_BoS_B = Vec3::Zero();   // the site's bone point in B, m
+  double thickness = 0;          // unloaded tissue thickness, m
+  double area = 0;               // m^2
+  double peak_grf = 0;           // N, Table 4.5.1
+  double j = 0, k = 1, l = 0, m = 1, n = 1;
+  std::map<std::string, std::vector<std::string>> derived_from;
+};
+
+struct Model {
+  std::string name;
+  std::string anatomy_file;      // as given to the compiler
+  std::string anatomy_hash;      // FNV-1a of the anatomy bytes
+  Vec3 gravity_G = Vec3(0, 0, 9.81);
+  std::vector<Body> bodies;      // parents before children
+  std::vector<Joint> joints;     // joints[b's parent_joint].child == b
+  std::vector<ContactSite> sites;
+
+  int nq = 0, nv = 0;
+
+  // Checks topology (each body has one parent joint, parents precede children,
+  // indices in range), sets q_index/v_index, nq, nv. Throws std::invalid_argument
+  // naming the offending body or joint.
+  void finalize();
+
+  int bodyIndex(const std::string& name) const;   // -2 if absent; "ground" -> kGround
+  int jointIndex(const std::string& name) const;  // -1 if absent
+  int siteIndex(const std::string& name) const;   // -1 if absent
+
+  // Position of each body origin in G at q = 0 (all rotations identity).
+  std::vector<Vec3> bodyOriginsAtZero() const;
+};
+
+}  // namespace footmbs

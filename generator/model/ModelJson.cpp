@@ -1,0 +1,269 @@
+#include "generator/model/ModelJson.h"
+
+#include <cmath>
+#include <set>
+#include <stdexcept>
+
+#include "generator/common/FileIO.h"
+#include "generator/common/InputError.h"
+
+namespace footmbs {
+
+namespace {
+
+Json vec(const Vec3& v) { return Json::array({v.x(), v.y(), v.z()}); }
+Json mat(const Mat3& m) {
+  Json rows = Json::array();
+  for (int r = 0; r < 3; ++r) rows.push_back(Json::array({m(r, 0), m(r, 1), m(r, 2)}));
+  return rows;
+}
+Json provenance(const std::map<std::string, std::vector<std::string>>& p) {
+  Json o = Json::object();
+  for (const auto& [k, v] : p) o[k] = v;
+  return o;
+}
+
+Vec3 readVec(const JsonCursor& c) {
+  c.array();
+  if (c.size() != 3) c.fail("expected an array of 3 numbers");
+  return Vec3(c.at(0).number(), c.at(1).number(), c.at(2).number());
+}
+Mat3 readMat(const JsonCursor& c) {
+  c.array();
+  if (c.size() != 3) c.fail("expected a 3x3 array of numbers");
+  Mat3 m;
+  for (int r = 0; r < 3; ++r) m.row(r) = readVec(c.at(r)).transpose();
+  return m;
+}
+std::map<std::string, std::vector<std::string>> readProvenance(const JsonCursor& c) {
+  std::map<std::string, std::vector<std::string>> p;
+  if (!c.has("derived_from")) return p;
+  const JsonCursor d = c.at("derived_from");
+  d.object();
+  for (auto it = d.node().begin(); it != d.node().end(); ++it) {
+    const JsonCursor list = d.at(it.key());
+    list.array();
+    for (std::size_t i = 0; i < list.size(); ++i) p[it.key()].push_back(list.at(i).string());
+  }
+  return p;
+}
+double optNumber(const JsonCursor& c, const char* key, double dflt) {
+  return c.has(key) ? c.at(key).number() : dflt;
+}
+
+}  // namespace
+
+bool isModelDocument(const Json& doc) {
+  return doc.is_object() && doc.contains("format") && doc["format"] == kModelFormat;
+}
+
+Json modelToJson(const Model& model) {
+  Json doc = Json::object();
+  doc["format"] = kModelFormat;
+  doc["name"] = model.name;
+  doc["units"] = "SI: m, kg, s, N, rad; inertia in kg m^2";
+  doc["frames"] =
+      "G: x forward along ray 1 (heel to 1st metatarsal head), y lateral, z down along gravity. "
+      "Each body frame B has its origin at its parent joint's point and axes parallel to G at q = 0. "
+      "p_PoJo_P and axis_P are in the parent body's frame; p_BoBcm_B, I_Bcm_B, p_BoS_B in the body's own frame.";
+  doc["anatomy"] = {{"file", model.anatomy_file}, {"fnv1a64", model.anatomy_hash}};
+  doc["gravity_G"] = vec(model.gravity_G);
+
+  Json bodies = Json::array();
+  for (const Body& b : model.bodies) {
+    Json jb = Json::object();
+    jb["name"] = b.name;
+    jb["parent_joint"] = model.joints[b.parent_joint].name;
+    jb["mass"] = b.mass;
+    jb["p_BoBcm_B"] = vec(b.p_BoBcm_B);
+    jb["I_Bcm_B"] = mat(b.I_Bcm_B);
+    Json parts = Json::array();
+    for (const Part& p : b.parts) {
+      parts.push_back({{"name", p.name}, {"kind", p.kind}, {"mass", p.mass}, {"p_BoPcm_B", vec(p.p_BoPcm_B)},
+                       {"R_BP", mat(p.R_BP)}, {"size", vec(p.size)}, {"I_Pcm_P", mat(p.I_Pcm_P)}});
+    }
+    jb["parts"] = parts;
+    jb["derived_from"] = provenance(b.derived_from);
+    bodies.push_back(jb);
+  }
+  doc["bodies"] = bodies;
+
+  Json joints = Json::array();
+  for (const Joint& j : model.joints) {
+    Json jj = Json::object();
+    jj["name"] = j.name;
+    jj["type"] = toString(j.type);
+    jj["parent"] = j.parent == kGround ? "ground" : model.bodies[j.parent].name;
+    jj["child"] = model.bodies[j.child].name;
+    jj["p_PoJo_P"] = vec(j.p_PoJo_P);
+    if (j.type == JointType::Revolute) {
+      jj["axis_P"] = vec(j.axis_P);
+      if (j.degenerate_axis) jj["degenerate_axis"] = true;
+      jj["stiffness"] = j.stiffness;
+      jj["damping"] = j.damping;
+      jj["q_rest"] = j.q_rest;
+    }
+    if (!j.estimates.empty()) {
+      Json est = Json::array();
+      for (const AxisEstimate& e : j.estimates) est.push_back({{"source", e.source}, {"direction_G", vec(e.direction_G)}});
+      jj["estimates"] = est;
+      jj["estimate_angle"] = j.estimate_angle;
+    }
+    jj["derived_from"] = provenance(j.derived_from);
+    joints.push_back(jj);
+  }
+  doc["joints"] = joints;
+
+  Json sites = Json::array();
+  for (const ContactSite& s : model.sites) {
+    sites.push_back({{"name", s.name},
+                     {"body", model.bodies[s.body].name},
+                     {"p_BoS_B", vec(s.p_BoS_B)},
+                     {"thickness", s.thickness},
+                     {"area", s.area},
+                     {"peak_grf", s.peak_grf},
+                     {"tissue", {{"j", s.j}, {"k", s.k}, {"l", s.l}, {"m", s.m}, {"n", s.n}}},
+                     {"derived_from", provenance(s.derived_from)}});
+  }
+  doc["sites"] = sites;
+  return doc;
+}
+
+std::string modelToText(const Model& model) { return modelToJson(model).dump(2) + "\n"; }
+
+Model modelFromJson(const std::string& file, const Json& doc) {
+  const JsonCursor root(file, doc);
+  root.object();
+  if (root.at("format").string() != kModelFormat)
+    root.at("format").fail(std::string("expected \"") + kModelFormat + "\"");
+  Model m;
+  m.name = root.at("name").string();
+  if (root.has("anatomy")) {
+    const JsonCursor a = root.at("anatomy");
+    if (a.has("file")) m.anatomy_file = a.at("file").node().is_string() ? a.at("file").node().get<std::string>() : "";
+    if (a.has("fnv1a64")) m.anatomy_hash = a.at("fnv1a64").string();
+  }
+  m.gravity_G = readVec(root.at("gravity_G"));
+
+  const JsonCursor bodies = root.at("bodies");
+  bodies.array();
+  std::vector<std::string> parentJointNames;
+  for (std::size_t i = 0; i < bodies.size(); ++i) {
+    const JsonCursor jb = bodies.at(i);
+    Body b;
+    b.name = jb.at("name").string();
+    if (b.name == "ground") jb.at("name").fail("\"ground\" is reserved for the fixed world");
+    if (m.bodyIndex(b.name) != -2) jb.at("name").fail("duplicate body name");
+    parentJointNames.push_back(jb.at("parent_joint").string());
+    b.mass = jb.at("mass").nonNegative();
+    b.p_BoBcm_B = readVec(jb.at("p_BoBcm_B"));
+    b.I_Bcm_B = readMat(jb.at("I_Bcm_B"));
+    if ((b.I_Bcm_B - b.I_Bcm_B.transpose()).cwiseAbs().maxCoeff() > 1e-12 * (1 + b.I_Bcm_B.cwiseAbs().maxCoeff()))
+      jb.at("I_Bcm_B").fail("inertia matrix must be symmetric");
+    if (jb.has("parts")) {
+      const JsonCursor parts = jb.at("parts");
+      parts.array();
+      for (std::size_t k = 0; k < parts.size(); ++k) {
+        const JsonCursor jp = parts.at(k);
+        Part p;
+        p.name = jp.at("name").string();
+        p.kind = jp.at("kind").string();
+        if (p.kind != "cuboid" && p.kind != "hollow_cylinder" && p.kind != "point_mass")
+          jp.at("kind").fail("expected \"cuboid\", \"hollow_cylinder\" or \"point_mass\"");
+        p.mass = jp.at("mass").nonNegative();
+        p.p_BoPcm_B = readVec(jp.at("p_BoPcm_B"));
+        p.R_BP = readMat(jp.at("R_BP"));
+        p.size = readVec(jp.at("size"));
+        p.I_Pcm_P = readMat(jp.at("I_Pcm_P"));
+        b.parts.push_back(p);
+      }
+    }
+    b.derived_from = readProvenance(jb);
+    m.bodies.push_back(b);
+  }
+
+  const JsonCursor joints = root.at("joints");
+  joints.array();
+  for (std::size_t i = 0; i < joints.size(); ++i) {
+    const JsonCursor jj = joints.at(i);
+    Joint j;
+    j.name = jj.at("name").string();
+    if (m.jointIndex(j.name) != -1) jj.at("name").fail("duplicate joint name");
+    const std::string type = jj.at("type").string();
+    if (type == "revolute") j.type = JointType::Revolute;
+    else if (type == "weld") j.type = JointType::Weld;
+    else if (type == "free") j.type = JointType::Free;
+    else jj.at("type").fail("expected \"revolute\", \"weld\" or \"free\"");
+    const std::string parent = jj.at("parent").string();
+    j.parent = m.bodyIndex(parent);
+    if (j.parent == -2) jj.at("parent").fail("no body of that name");
+    const std::string child = jj.at("child").string();
+    j.child = m.bodyIndex(child);
+    if (j.child < 0) jj.at("child").fail("no body of that name");
+    if (parentJointNames[j.child] != j.name)
+      jj.at("child").fail("body \"" + child + "\" names \"" + parentJointNames[j.child] + "\" as its parent joint");
+    if (j.type == JointType::Free && j.parent != kGround) jj.at("type").fail("a free joint must connect to ground");
+    j.p_PoJo_P = readVec(jj.at("p_PoJo_P"));
+    if (j.type == JointType::Revolute) {
+      j.axis_P = readVec(jj.at("axis_P"));
+      j.degenerate_axis = jj.has("degenerate_axis") && jj.at("degenerate_axis").boolean();
+      const double len = j.axis_P.norm();
+      if (!j.degenerate_axis && std::abs(len - 1.0) > 1e-9)
+        jj.at("axis_P").fail("axis must be a unit vector (length " + std::to_string(len) +
+                             "); set \"degenerate_axis\": true only to reproduce a faulty model");
+      j.stiffness = optNumber(jj, "stiffness", 0);
+      j.damping = optNumber(jj, "damping", 0);
+      j.q_rest = optNumber(jj, "q_rest", 0);
+    }
+    if (jj.has("estimates")) {
+      const JsonCursor est = jj.at("estimates");
+      est.array();
+      for (std::size_t k = 0; k < est.size(); ++k)
+        j.estimates.push_back({est.at(k).at("source").string(), readVec(est.at(k).at("direction_G"))});
+      j.estimate_angle = optNumber(jj, "estimate_angle", 0);
+    }
+    j.derived_from = readProvenance(jj);
+    m.joints.push_back(j);
+  }
+  for (std::size_t b = 0; b < m.bodies.size(); ++b) {
+    const int ji = m.jointIndex(parentJointNames[b]);
+    if (ji < 0)
+      throw InputError(file, "/bodies/" + std::to_string(b) + "/parent_joint", "\"" + parentJointNames[b] + "\"",
+                       "no joint of that name");
+    m.bodies[b].parent_joint = ji;
+  }
+
+  const JsonCursor sites = root.at("sites");
+  sites.array();
+  for (std::size_t i = 0; i < sites.size(); ++i) {
+    const JsonCursor js = sites.at(i);
+    ContactSite s;
+    s.name = js.at("name").string();
+    if (m.siteIndex(s.name) != -1) js.at("name").fail("duplicate site name");
+    s.body = m.bodyIndex(js.at("body").string());
+    if (s.body < 0) js.at("body").fail("no body of that name");
+    s.p_BoS_B = readVec(js.at("p_BoS_B"));
+    s.thickness = js.at("thickness").positive();
+    s.area = js.at("area").positive();
+    s.peak_grf = js.at("peak_grf").nonNegative();
+    const JsonCursor t = js.at("tissue");
+    s.j = t.at("j").nonNegative();
+    s.k = t.at("k").positive();
+    s.l = t.at("l").nonNegative();
+    s.m = t.at("m").nonNegative();
+    s.n = t.at("n").positive();
+    s.derived_from = readProvenance(js);
+    m.sites.push_back(s);
+  }
+
+  try {
+    m.finalize();
+  } catch (const std::invalid_argument& e) {
+    throw InputError(file, "/joints", "", e.what());
+  }
+  return m;
+}
+
+Model readModelFile(const std::string& path) { return modelFromJson(path, parseJsonFile(path)); }
+
+}  // namespace footmbs

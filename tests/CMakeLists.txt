@@ -1,0 +1,18 @@
+include(Catch)
+
+add_library(fmbs_test_main STATIC test_main.cpp)
+target_link_libraries(fmbs_test_main PUBLIC Catch2::Catch2)
+target_compile_definitions(fmbs_test_main PUBLIC
+  FOOTMBS_CLI="$<TARGET_FILE:footmbs>"
+  FOOTMBS_SHARED_DIR="${CMAKE_SOURCE_DIR}/../shared")
+
+# footmbs_test(NAME SOURCES... LIBS ...): one Catch2 executable, one ctest entry.
+function(footmbs_test name)
+  cmake_parse_arguments(T "" "" "SOURCES;LIBS" ${ARGN})
+  add_executable(${name} ${T_SOURCES})
+  target_link_libraries(${name} PRIVATE fmbs_test_main ${T_LIBS})
+  add_dependencies(${name} footmbs)
+  add_test(NAME ${name} COMMAND ${name} --order decl WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
+endfunction()
+
+footmbs_test(test_common SOURCES common/test_json.cpp common/test_fileio.cpp LIBS fmbs_common)
