@@ -2,3 +2,27 @@ add_library(fmbs_loading STATIC common/Loading.cpp)
 target_link_libraries(fmbs_loading PUBLIC fmbs_model)
 
 # aba/ and simbody/ add their libraries here.
+
+# Our own ABA, CRBA and RNEA (Featherstone). Simbody-free, so full Release flags apply;
+# -O3 but no -march: the CI machine may differ.
+add_library(fmbs_aba STATIC
+  aba/AbaModel.cpp
+  aba/Kinematics.cpp
+  aba/Aba.cpp
+  aba/Crba.cpp
+  aba/Rnea.cpp
+  aba/Energy.cpp
+  aba/Stations.cpp)
+target_link_libraries(fmbs_aba PUBLIC fmbs_loading)
+target_compile_options(fmbs_aba PRIVATE $<$<CONFIG:Release>:-O3>)
+
+# The Simbody engine. Debian's Simbody is built without NDEBUG and one of its headers
+# changes layout with it, so everything that includes Simbody is compiled with
+# -UNDEBUG; the public header is Simbody-free, so the flag stays in this library.
+add_library(fmbs_simbody STATIC
+  simbody/SimbodyEngine.cpp
+  simbody/SimbodySystem.cpp
+  simbody/LoadingForce.cpp)
+target_link_libraries(fmbs_simbody PUBLIC fmbs_loading PRIVATE ${Simbody_LIBRARIES})
+target_include_directories(fmbs_simbody PRIVATE ${Simbody_INCLUDE_DIR})
+target_compile_options(fmbs_simbody PRIVATE -UNDEBUG)

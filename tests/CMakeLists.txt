@@ -16,3 +16,5 @@ function(footmbs_test name)
 endfunction()
 
 footmbs_test(test_common SOURCES common/test_json.cpp common/test_fileio.cpp LIBS fmbs_common)
+
+footmbs_test(test_engines SOURCES engines/test_simbody_closed_form.cpp LIBS fmbs_simbody)
