@@ -1,4 +1,6 @@
 add_executable(footmbs
   main.cpp
-  compile_command.cpp)
+  compile_command.cpp
+  diff_command.cpp)
 target_link_libraries(footmbs PRIVATE fmbs_model CLI11::CLI11)
+target_link_libraries(footmbs PRIVATE fmbs_reports)

@@ -17,5 +17,6 @@ struct CliExit {
 int guarded(const std::function<int()>& body);
 
 void addCompileCommand(CLI::App& app, int& status);
+void addDiffCommand(CLI::App& app, int& status);
 
 }  // namespace footmbs::cli

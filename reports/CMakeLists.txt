@@ -1,1 +1,12 @@
-# reports: filled in by its issue
+# Report building blocks: Markdown tables of the model, SVG plots (via gnuplot), the
+# model drawing, and the model-to-model change report behind `footmbs diff`.
+add_library(fmbs_reports STATIC
+  NumberFormat.cpp
+  MarkdownTable.cpp
+  ModelTables.cpp
+  Gnuplot.cpp
+  Plot.cpp
+  Figures.cpp
+  ModelDrawing.cpp
+  ModelDiff.cpp)
+target_link_libraries(fmbs_reports PUBLIC fmbs_model)

@@ -1,0 +1,46 @@
+#include "reports/Figures.h"
+
+namespace footmbs::report {
+
+PlotSpec stanceAccelerationPlot(const std::string& joint, const std::vector<double>& percent,
+                                const std::vector<Series>& curves) {
+  PlotSpec p;
+  p.title = "q̈ of joint " + joint + " over stance";
+  p.xlabel = "stance (%)";
+  p.ylabel = "q̈ (rad/s²)";
+  p.series = curves;
+  for (Series& s : p.series)
+    if (s.x.empty()) s.x = percent;
+  return p;
+}
+
+PlotSpec loadComponentPlot(const std::string& joint, const std::vector<Series>& components) {
+  PlotSpec p;
+  p.title = "q̈ of joint " + joint + " by load component";
+  p.xlabel = "stance (%)";
+  p.ylabel = "q̈ (rad/s²)";
+  p.series = components;
+  return p;
+}
+
+PlotSpec energyPlot(const std::vector<Series>& energies) {
+  PlotSpec p;
+  p.title = "Energy over the forward simulation";
+  p.xlabel = "time (s)";
+  p.ylabel = "energy (J)";
+  p.series = energies;
+  return p;
+}
+
+BarSpec hingeInertiaBars(const std::vector<std::string>& joints, const std::vector<double>& D) {
+  BarSpec b;
+  b.title = "Hinge inertia per joint (log scale)";
+  b.xlabel = "joint";
+  b.ylabel = "hinge inertia D (kg·m²)";
+  b.logy = true;
+  b.labels = joints;
+  b.values = D;
+  return b;
+}
+
+}  // namespace footmbs::report

@@ -1,0 +1,28 @@
+#pragma once
+// The report's standard figures as plot specs with their titles and axis units fixed
+// in one place, so that every report labels the same quantity the same way. The
+// verifier fills in the numbers; reports/Plot.h draws them.
+#include <string>
+#include <vector>
+
+#include "reports/Plot.h"
+
+namespace footmbs::report {
+
+// q̈ of one joint over stance, one series per source (e.g. "Simbody", "ABA",
+// "target spline q̈"), like the thesis's Fig. 5.3.3–5.3.6. percent in %, q̈ in rad/s².
+// A curve whose x is empty is sampled at `percent`.
+PlotSpec stanceAccelerationPlot(const std::string& joint, const std::vector<double>& percent,
+                                const std::vector<Series>& curves);
+
+// The same joint's q̈ split by load component (gravity, joint moments, GRF, tissue, ...).
+PlotSpec loadComponentPlot(const std::string& joint, const std::vector<Series>& components);
+
+// Energies (kinetic, potential, total, ...) in J over a forward simulation's time in s.
+PlotSpec energyPlot(const std::vector<Series>& energies);
+
+// Hinge inertia D = SᵀIᴬS of each joint in kg·m², on a log axis: a value decades below
+// its neighbours is the 1e19 acceleration waiting to happen.
+BarSpec hingeInertiaBars(const std::vector<std::string>& joints, const std::vector<double>& D);
+
+}  // namespace footmbs::report
