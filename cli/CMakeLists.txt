@@ -3,4 +3,5 @@ add_executable(footmbs
   compile_command.cpp
   diff_command.cpp)
 target_link_libraries(footmbs PRIVATE fmbs_model CLI11::CLI11)
+target_link_libraries(footmbs PRIVATE fmbs_generator)
 target_link_libraries(footmbs PRIVATE fmbs_reports)

@@ -12,3 +12,13 @@ target_link_libraries(fmbs_model PUBLIC fmbs_common Eigen3::Eigen)
 
 # The anatomy compiler: parse -> validate -> derive -> compile.
 # (stage sources are added here by the generator work)
+add_library(fmbs_generator STATIC
+  parse/Units.cpp
+  parse/AnatomyParser.cpp
+  validate/Validate.cpp
+  derive/Inertia.cpp
+  derive/Axes.cpp
+  derive/Derive.cpp
+  compile/Compiler.cpp
+  compile/Explain.cpp)
+target_link_libraries(fmbs_generator PUBLIC fmbs_model)

@@ -1,0 +1,525 @@
+#include "generator/parse/AnatomyParser.h"
+
+#include "generator/common/InputError.h"
+
+namespace footmbs {
+
+namespace {
+
+class Parser {
+public:
+  explicit Parser(Anatomy& a) : a_(a) {}
+
+  Quantity quantity(const JsonCursor& c, Dim dim) {
+    c.onlyKeys({"value", "unit", "source", "note"});
+    Quantity q;
+    q.ptr = c.pointer();
+    q.dim = dim;
+    q.value = c.at("value").number();
+    q.unit = c.at("unit").string();
+    q.source = c.at("source").string();
+    a_.units.push_back({q.unit, c.at("unit").pointer(), dim});
+    return q;
+  }
+  std::optional<Quantity> optQuantity(const JsonCursor& c, const char* key, Dim dim) {
+    if (!c.has(key)) return std::nullopt;
+    return quantity(c.at(key), dim);
+  }
+
+  NameRef name(const JsonCursor& c) { return {c.string(), c.pointer()}; }
+
+  Vec3 vec3(const JsonCursor& c) {
+    c.array();
+    if (c.size() != 3) c.fail("expected an array of 3 numbers");
+    return Vec3(c.at(0).number(), c.at(1).number(), c.at(2).number());
+  }
+
+  PointRef point(const JsonCursor& c) {
+    c.object();
+    auto p = std::make_shared<PointExpr>();
+    p->ptr = c.pointer();
+    if (c.has("ray")) {
+      c.onlyKeys({"ray", "row", "note"});
+      p->kind = PointExpr::Kind::Ray;
+      p->ray = static_cast<int>(c.at("ray").integer());
+      p->row = static_cast<int>(c.at("row").integer());
+    } else if (c.has("xyz")) {
+      c.onlyKeys({"xyz", "unit", "source", "note"});
+      p->kind = PointExpr::Kind::Literal;
+      p->xyz = vec3(c.at("xyz"));
+      p->unit = c.at("unit").string();
+      p->source = c.at("source").string();
+      a_.units.push_back({p->unit, c.at("unit").pointer(), Dim::Length});
+    } else if (c.has("point")) {
+      c.onlyKeys({"point", "note"});
+      p->kind = PointExpr::Kind::Named;
+      p->name = c.at("point").string();
+    } else if (c.has("between")) {
+      c.onlyKeys({"between", "ratio", "source", "note"});
+      p->kind = PointExpr::Kind::Between;
+      const JsonCursor ends = c.at("between");
+      ends.array();
+      if (ends.size() != 2) ends.fail("expected two points [P, Q]");
+      p->a = point(ends.at(0));
+      p->b = point(ends.at(1));
+      if (c.has("ratio")) {
+        const JsonCursor r = c.at("ratio");
+        r.array();
+        if (r.size() != 2) r.fail("expected a ratio [a, b]");
+        p->ratio_a = r.at(0).nonNegative();
+        p->ratio_b = r.at(1).nonNegative();
+        p->ratio_ptr = r.pointer();
+        if (!(p->ratio_a + p->ratio_b > 0)) r.fail("ratio parts must not both be 0");
+      }
+    } else if (c.has("offset_from")) {
+      c.onlyKeys({"offset_from", "direction", "distance", "note"});
+      p->kind = PointExpr::Kind::Offset;
+      p->a = point(c.at("offset_from"));
+      p->dir = direction(c.at("direction"));
+      p->distance = quantity(c.at("distance"), Dim::Length);
+    } else if (c.has("joint")) {
+      c.onlyKeys({"joint", "note"});
+      p->kind = PointExpr::Kind::JointRef;
+      p->name = c.at("joint").string();
+    } else {
+      c.fail("expected a point: {\"ray\",\"row\"}, {\"xyz\",\"unit\",\"source\"}, {\"point\"}, {\"between\"}, "
+             "{\"offset_from\"} or {\"joint\"}");
+    }
+    return p;
+  }
+
+  DirExpr direction(const JsonCursor& c) {
+    c.object();
+    DirExpr d;
+    d.ptr = c.pointer();
+    if (c.has("ray_axis")) {
+      c.onlyKeys({"ray_axis", "note"});
+      d.kind = DirExpr::Kind::RayAxis;
+      d.ray = static_cast<int>(c.at("ray_axis").integer());
+    } else if (c.has("from")) {
+      c.onlyKeys({"from", "to", "note"});
+      d.kind = DirExpr::Kind::FromTo;
+      d.from = point(c.at("from"));
+      d.to = point(c.at("to"));
+    } else {
+      c.fail("expected a direction: {\"ray_axis\": j} or {\"from\": P, \"to\": Q}");
+    }
+    return d;
+  }
+
+  RayTable table(const JsonCursor& c, bool matrix) {
+    c.onlyKeys({"value", "unit", "source", "note"});
+    RayTable t;
+    t.ptr = c.pointer();
+    t.unit = c.at("unit").string();
+    t.source = c.at("source").string();
+    a_.units.push_back({t.unit, c.at("unit").pointer(), Dim::Length});
+    const JsonCursor v = c.at("value");
+    v.array();
+    auto readRow = [](const JsonCursor& r) {
+      r.array();
+      std::vector<std::optional<double>> row;
+      for (std::size_t j = 0; j < r.size(); ++j) {
+        const JsonCursor e = r.at(j);
+        row.push_back(e.node().is_null() ? std::nullopt : std::optional<double>(e.number()));
+      }
+      return row;
+    };
+    if (matrix) {
+      for (std::size_t i = 0; i < v.size(); ++i) t.rows.push_back(readRow(v.at(i)));
+    } else {
+      t.rows.push_back(readRow(v));
+    }
+    return t;
+  }
+
+  AxisEstimateSpec estimate(const JsonCursor& c) {
+    c.object();
+    AxisEstimateSpec e;
+    e.ptr = c.pointer();
+    if (c.has("segment")) {
+      c.onlyKeys({"segment", "source", "note"});
+      e.kind = AxisEstimateSpec::Kind::Segment;
+      const JsonCursor s = c.at("segment");
+      s.onlyKeys({"from", "to", "note"});
+      e.p = point(s.at("from"));
+      e.q = point(s.at("to"));
+    } else if (c.has("fit_line")) {
+      c.onlyKeys({"fit_line", "source", "note"});
+      e.kind = AxisEstimateSpec::Kind::FitLine;
+      const JsonCursor pts = c.at("fit_line");
+      pts.array();
+      if (pts.size() < 2) pts.fail("a fitted line needs at least 2 points");
+      for (std::size_t i = 0; i < pts.size(); ++i) e.points.push_back(point(pts.at(i)));
+    } else if (c.has("direction")) {
+      c.onlyKeys({"direction", "source", "note"});
+      e.kind = AxisEstimateSpec::Kind::Direction;
+      e.direction = vec3(c.at("direction"));
+    } else {
+      c.fail("expected an axis estimate: {\"segment\"}, {\"fit_line\"} or {\"direction\"}");
+    }
+    e.source = c.at("source").string();
+    return e;
+  }
+
+  AxisSpec axis(const JsonCursor& c) {
+    c.onlyKeys({"average", "single", "rule", "segment", "positive_toward", "note"});
+    AxisSpec ax;
+    ax.ptr = c.pointer();
+    if (c.has("average")) {
+      ax.kind = AxisSpec::Kind::Average;
+      const JsonCursor list = c.at("average");
+      list.array();
+      if (list.size() < 2) list.fail("an averaged axis needs at least 2 estimates");
+      for (std::size_t i = 0; i < list.size(); ++i) ax.estimates.push_back(estimate(list.at(i)));
+    } else if (c.has("single")) {
+      ax.kind = AxisSpec::Kind::Single;
+      ax.estimates.push_back(estimate(c.at("single")));
+    } else if (c.has("rule")) {
+      const JsonCursor r = c.at("rule");
+      if (r.string() != "perpendicular_to_segment_horizontal")
+        r.fail("unknown axis rule; expected \"perpendicular_to_segment_horizontal\"");
+      ax.kind = AxisSpec::Kind::PerpendicularToSegmentHorizontal;
+      const JsonCursor s = c.at("segment");
+      s.onlyKeys({"from", "to", "note"});
+      ax.seg_from = point(s.at("from"));
+      ax.seg_to = point(s.at("to"));
+    } else {
+      c.fail("expected an axis: {\"average\"}, {\"single\"} or {\"rule\"}");
+    }
+    const JsonCursor pos = c.at("positive_toward");
+    ax.positive_toward = vec3(pos);
+    ax.positive_ptr = pos.pointer();
+    return ax;
+  }
+
+  LocationSpec location(const JsonCursor& c) {
+    LocationSpec l;
+    l.ptr = c.pointer();
+    if (c.has("point")) {
+      c.onlyKeys({"point", "note"});
+      l.kind = LocationSpec::Kind::Point;
+      l.point = point(c.at("point"));
+    } else if (c.has("rule")) {
+      const std::string rule = c.at("rule").string();
+      if (rule == "axis_centre") {
+        c.onlyKeys({"rule", "source", "note"});
+        l.kind = LocationSpec::Kind::AxisCentre;
+      } else if (rule == "axis_ratio") {
+        c.onlyKeys({"rule", "ratio", "source", "note"});
+        l.kind = LocationSpec::Kind::AxisRatio;
+        const JsonCursor r = c.at("ratio");
+        r.array();
+        if (r.size() != 2) r.fail("expected a ratio [a, b]");
+        l.ratio_a = r.at(0).positive();
+        l.ratio_b = r.at(1).positive();
+      } else {
+        c.at("rule").fail("unknown location rule; expected \"axis_centre\" or \"axis_ratio\"");
+      }
+    } else {
+      c.fail("expected a location: {\"point\": P} or {\"rule\": ...}");
+    }
+    return l;
+  }
+
+  PartSpec part(const JsonCursor& c) {
+    PartSpec p;
+    p.ptr = c.pointer();
+    p.name = c.at("name").string();
+    p.kind = c.at("kind").string();
+    if (p.kind == "cuboid") {
+      c.onlyKeys({"name", "kind", "length", "width", "height", "orientation", "centre", "mass_shares", "mass", "note"});
+      p.length = quantity(c.at("length"), Dim::Length);
+      p.width = quantity(c.at("width"), Dim::Length);
+      p.height = quantity(c.at("height"), Dim::Length);
+      p.centre = point(c.at("centre"));
+      if (c.has("orientation")) {
+        const JsonCursor o = c.at("orientation");
+        o.array();
+        p.orientation_ptr = o.pointer();
+        for (std::size_t i = 0; i < o.size(); ++i) {
+          const JsonCursor r = o.at(i);
+          r.onlyKeys({"axis", "angle", "note"});
+          Rotation rot;
+          rot.ptr = r.pointer();
+          const std::string ax = r.at("axis").string();
+          if (ax != "x" && ax != "y" && ax != "z") r.at("axis").fail("expected \"x\", \"y\" or \"z\" (model axes)");
+          rot.axis = ax[0];
+          rot.angle = quantity(r.at("angle"), Dim::Angle);
+          p.orientation.push_back(rot);
+        }
+      }
+    } else if (p.kind == "hollow_cylinder") {
+      c.onlyKeys({"name", "kind", "outer_radius", "inner_radius", "length", "axis", "centre", "mass_shares", "mass",
+                  "note"});
+      p.outer_radius = quantity(c.at("outer_radius"), Dim::Length);
+      p.inner_radius = quantity(c.at("inner_radius"), Dim::Length);
+      p.length = quantity(c.at("length"), Dim::Length);
+      const JsonCursor ax = c.at("axis");
+      ax.onlyKeys({"from", "to", "note"});
+      p.axis_from = point(ax.at("from"));
+      p.axis_to = point(ax.at("to"));
+      p.centre = point(c.at("centre"));
+    } else if (p.kind == "point_mass") {
+      c.onlyKeys({"name", "kind", "position", "mass_shares", "mass", "note"});
+      p.centre = point(c.at("position"));
+    } else {
+      c.at("kind").fail("unknown part kind; expected \"cuboid\", \"hollow_cylinder\" or \"point_mass\"");
+    }
+    if (c.has("mass_shares") == c.has("mass"))
+      c.fail("a part takes its mass from exactly one of \"mass_shares\" or \"mass\"");
+    if (c.has("mass")) {
+      p.mass = quantity(c.at("mass"), Dim::Mass);
+    } else {
+      const JsonCursor s = c.at("mass_shares");
+      s.array();
+      if (s.size() == 0) s.fail("list at least one block share");
+      for (std::size_t i = 0; i < s.size(); ++i) p.mass_shares.push_back(name(s.at(i)));
+    }
+    return p;
+  }
+
+  void parse(const JsonCursor& root) {
+    root.onlyKeys({"$schema", "format", "name", "description", "interpretation", "gravity", "ray_frames", "points",
+                   "mass_blocks", "base", "segments", "joints", "tissue_defaults", "sites", "helpers", "published"});
+    if (root.at("format").string() != kAnatomyFormat)
+      root.at("format").fail(std::string("expected \"") + kAnatomyFormat + "\"");
+    a_.name = root.at("name").string();
+
+    {
+      const JsonCursor g = root.at("gravity");
+      g.onlyKeys({"value", "unit", "source", "direction", "note"});
+      a_.gravity.ptr = g.pointer();
+      a_.gravity.dim = Dim::Acceleration;
+      a_.gravity.value = g.at("value").positive();
+      a_.gravity.unit = g.at("unit").string();
+      a_.gravity.source = g.at("source").string();
+      a_.units.push_back({a_.gravity.unit, g.at("unit").pointer(), Dim::Acceleration});
+      a_.gravity_direction = g.at("direction").string();
+      if (a_.gravity_direction != "+z")
+        g.at("direction").fail("gravity must point along +z of the model frame (z is down by definition)");
+    }
+
+    {
+      const JsonCursor r = root.at("ray_frames");
+      r.onlyKeys({"A_x", "A_y", "head_z", "rows", "note"});
+      a_.rays.ptr = r.pointer();
+      a_.rays.A_x = table(r.at("A_x"), true);
+      a_.rays.A_y = table(r.at("A_y"), true);
+      a_.rays.head_z = table(r.at("head_z"), false);
+    }
+
+    if (root.has("points")) {
+      const JsonCursor pts = root.at("points");
+      pts.array();
+      for (std::size_t i = 0; i < pts.size(); ++i) {
+        const JsonCursor p = pts.at(i);
+        p.onlyKeys({"name", "at", "note"});
+        a_.points.push_back({p.at("name").string(), p.pointer(), point(p.at("at"))});
+      }
+    }
+
+    {
+      const JsonCursor blocks = root.at("mass_blocks");
+      blocks.array();
+      for (std::size_t i = 0; i < blocks.size(); ++i) {
+        const JsonCursor b = blocks.at(i);
+        b.onlyKeys({"name", "mass", "shares", "note"});
+        MassBlock mb;
+        mb.ptr = b.pointer();
+        mb.name = b.at("name").string();
+        mb.mass = quantity(b.at("mass"), Dim::Mass);
+        const JsonCursor shares = b.at("shares");
+        shares.array();
+        if (shares.size() == 0) shares.fail("a mass block needs at least one share");
+        mb.shares_ptr = shares.pointer();
+        for (std::size_t k = 0; k < shares.size(); ++k) {
+          const JsonCursor s = shares.at(k);
+          s.onlyKeys({"name", "factor", "source", "note"});
+          mb.shares.push_back({s.at("name").string(), s.at("source").string(), s.pointer(), s.at("factor").nonNegative()});
+        }
+        a_.blocks.push_back(mb);
+      }
+    }
+
+    {
+      const JsonCursor b = root.at("base");
+      b.onlyKeys({"name", "joint", "type", "at", "mass", "note"});
+      a_.base.ptr = b.pointer();
+      a_.base.name = b.at("name").string();
+      a_.base.joint_name = b.at("joint").string();
+      a_.base.type = b.at("type").string();
+      if (a_.base.type != "weld" && a_.base.type != "free") b.at("type").fail("expected \"weld\" or \"free\"");
+      a_.base.at = point(b.at("at"));
+      a_.base.mass = optQuantity(b, "mass", Dim::Mass);
+    }
+
+    {
+      const JsonCursor segs = root.at("segments");
+      segs.array();
+      for (std::size_t i = 0; i < segs.size(); ++i) {
+        const JsonCursor s = segs.at(i);
+        s.onlyKeys({"name", "parts", "note"});
+        SegmentSpec seg;
+        seg.ptr = s.pointer();
+        seg.name = s.at("name").string();
+        const JsonCursor parts = s.at("parts");
+        parts.array();
+        if (parts.size() == 0) parts.fail("a segment needs at least one part");
+        for (std::size_t k = 0; k < parts.size(); ++k) seg.parts.push_back(part(parts.at(k)));
+        a_.segments.push_back(seg);
+      }
+    }
+
+    {
+      const JsonCursor joints = root.at("joints");
+      joints.array();
+      for (std::size_t i = 0; i < joints.size(); ++i) {
+        const JsonCursor j = joints.at(i);
+        JointSpec js;
+        js.ptr = j.pointer();
+        js.name = j.at("name").string();
+        js.type = j.at("type").string();
+        js.parent = name(j.at("parent"));
+        js.child = name(j.at("child"));
+        if (js.type == "revolute") {
+          j.onlyKeys({"name", "type", "parent", "child", "positive", "axis", "location", "stiffness", "damping",
+                      "q_rest", "note"});
+          js.positive = j.at("positive").string();
+          js.axis = axis(j.at("axis"));
+          js.stiffness = optQuantity(j, "stiffness", Dim::Stiffness);
+          js.damping = optQuantity(j, "damping", Dim::Damping);
+          js.q_rest = optQuantity(j, "q_rest", Dim::Angle);
+        } else if (js.type == "weld") {
+          j.onlyKeys({"name", "type", "parent", "child", "location", "note"});
+        } else {
+          j.at("type").fail("expected \"revolute\" or \"weld\" (only the base may be \"free\")");
+        }
+        js.location = location(j.at("location"));
+        a_.joints.push_back(js);
+      }
+    }
+
+    {
+      const JsonCursor t = root.at("tissue_defaults");
+      t.onlyKeys({"k", "m", "n", "reference_strain", "damping_fraction", "reference_rate", "note"});
+      a_.tissue.ptr = t.pointer();
+      a_.tissue.k = quantity(t.at("k"), Dim::Ratio);
+      a_.tissue.m = quantity(t.at("m"), Dim::Ratio);
+      a_.tissue.n = quantity(t.at("n"), Dim::Ratio);
+      a_.tissue.reference_strain = quantity(t.at("reference_strain"), Dim::Ratio);
+      a_.tissue.damping_fraction = quantity(t.at("damping_fraction"), Dim::Ratio);
+      a_.tissue.reference_rate = quantity(t.at("reference_rate"), Dim::Rate);
+    }
+
+    {
+      const JsonCursor sites = root.at("sites");
+      sites.array();
+      for (std::size_t i = 0; i < sites.size(); ++i) {
+        const JsonCursor s = sites.at(i);
+        s.onlyKeys({"name", "body", "point", "peak_grf", "thickness", "area", "tissue", "note"});
+        SiteSpec site;
+        site.ptr = s.pointer();
+        site.name = s.at("name").string();
+        site.body = name(s.at("body"));
+        site.point = point(s.at("point"));
+        site.peak_grf = quantity(s.at("peak_grf"), Dim::Force);
+        site.thickness = quantity(s.at("thickness"), Dim::Length);
+        site.area = quantity(s.at("area"), Dim::Area);
+        if (s.has("tissue")) {
+          const JsonCursor t = s.at("tissue");
+          t.onlyKeys({"j", "k", "l", "m", "n", "note"});
+          site.tissue.ptr = t.pointer();
+          site.tissue.j = optQuantity(t, "j", Dim::Force);
+          site.tissue.k = optQuantity(t, "k", Dim::Ratio);
+          site.tissue.l = optQuantity(t, "l", Dim::TissueDamping);
+          site.tissue.m = optQuantity(t, "m", Dim::Ratio);
+          site.tissue.n = optQuantity(t, "n", Dim::Ratio);
+        }
+        a_.sites.push_back(site);
+      }
+    }
+
+    if (root.has("helpers")) {
+      const JsonCursor h = root.at("helpers");
+      h.onlyKeys({"join", "keep_separate", "segments", "note"});
+      HelpersSpec hs;
+      hs.ptr = h.pointer();
+      hs.join = h.at("join").string();
+      hs.join_ptr = h.at("join").pointer();
+      if (hs.join != "weld" && hs.join != "own_axis" && hs.join != "coaxial" && hs.join != "zero_axis")
+        h.at("join").fail("expected \"weld\", \"own_axis\", \"coaxial\" or \"zero_axis\"");
+      hs.keep_separate = h.has("keep_separate") && h.at("keep_separate").boolean();
+      const JsonCursor list = h.at("segments");
+      list.array();
+      for (std::size_t i = 0; i < list.size(); ++i) {
+        const JsonCursor e = list.at(i);
+        e.onlyKeys({"name", "parent", "carries", "at", "own_axis", "note"});
+        HelperSpec hp;
+        hp.ptr = e.pointer();
+        hp.name = e.at("name").string();
+        hp.parent = name(e.at("parent"));
+        hp.carries = name(e.at("carries"));
+        hp.at = point(e.at("at"));
+        if (e.has("own_axis")) hp.own_axis = estimate(e.at("own_axis"));
+        hs.list.push_back(hp);
+      }
+      a_.helpers = hs;
+    }
+
+    if (root.has("published")) {
+      const JsonCursor p = root.at("published");
+      p.onlyKeys({"masses", "inertias", "note"});
+      Published pub;
+      pub.ptr = p.pointer();
+      const JsonCursor pm = p.at("masses");
+      pm.onlyKeys({"unit", "source", "values", "note"});
+      pub.mass_unit = pm.at("unit").string();
+      pub.mass_source = pm.at("source").string();
+      a_.units.push_back({pub.mass_unit, pm.at("unit").pointer(), Dim::Mass});
+      const JsonCursor mv = pm.at("values");
+      mv.array();
+      for (std::size_t i = 0; i < mv.size(); ++i) {
+        const JsonCursor e = mv.at(i);
+        e.onlyKeys({"segment", "value", "note"});
+        pub.masses.push_back({e.at("segment").string(), e.pointer(), e.at("value").positive()});
+      }
+      const JsonCursor pi = p.at("inertias");
+      pi.onlyKeys({"unit", "source", "values", "note"});
+      pub.inertia_unit = pi.at("unit").string();
+      pub.inertia_source = pi.at("source").string();
+      a_.units.push_back({pub.inertia_unit, pi.at("unit").pointer(), Dim::Inertia});
+      const JsonCursor iv = pi.at("values");
+      iv.array();
+      for (std::size_t i = 0; i < iv.size(); ++i) {
+        const JsonCursor e = iv.at(i);
+        e.onlyKeys({"segment", "part", "xyz", "steiner_xyz", "note"});
+        PublishedInertia in;
+        in.ptr = e.pointer();
+        in.segment = e.at("segment").string();
+        if (e.has("part")) in.part = e.at("part").string();
+        in.xyz = vec3(e.at("xyz"));
+        if (e.has("steiner_xyz")) in.steiner = vec3(e.at("steiner_xyz"));
+        if (e.has("note")) in.note = e.at("note").string();
+        pub.inertias.push_back(in);
+      }
+      a_.published = pub;
+    }
+  }
+
+private:
+  Anatomy& a_;
+};
+
+}  // namespace
+
+Anatomy parseAnatomy(const std::string& file, const Json& doc) {
+  Anatomy a;
+  a.file = file;
+  const JsonCursor root(file, doc);
+  root.object();
+  Parser(a).parse(root);
+  return a;
+}
+
+}  // namespace footmbs

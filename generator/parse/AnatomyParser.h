@@ -1,0 +1,16 @@
+#pragma once
+// Stage 1 of the compiler: JSON document -> Anatomy. Checks shape and types only (every
+// required field present, numbers are numbers, no unknown fields); meaning is checked by
+// the validate stage.
+#include <string>
+
+#include "generator/common/Json.h"
+#include "generator/parse/Anatomy.h"
+
+namespace footmbs {
+
+constexpr const char* kAnatomyFormat = "footmbs-anatomy/1";
+
+Anatomy parseAnatomy(const std::string& file, const Json& doc);
+
+}  // namespace footmbs
