@@ -60,8 +60,8 @@ struct Bounds {
 
 // Everything drawn, collected in G first so that the sheet's scale can fit all of it.
 struct Scene {
-  struct Line { Vec3 a, b; std::string cls; };
-  struct Cylinder { Vec3 c; Mat3 R; Vec3 size; };  // size: length, r_outer, r_inner
+  struct Line { Vec3 a, b; std::string cls, name; };
+  struct Cylinder { Vec3 c; Mat3 R; Vec3 size; std::string name; };  // size: length, r_outer, r_inner
   struct Mark { Vec3 p; std::string cls, name; };
   struct Axis { Vec3 p, u; std::string name; };
   std::vector<Line> lines;
@@ -71,7 +71,8 @@ struct Scene {
   Bounds bounds;
 };
 
-void addCuboid(Scene& sc, const Vec3& c, const Mat3& R, const Vec3& size, const std::string& what) {
+void addCuboid(Scene& sc, const Vec3& c, const Mat3& R, const Vec3& size, const std::string& name,
+               const std::string& what) {
   std::array<Vec3, 8> k;
   for (int i = 0; i < 8; ++i) {
     const Vec3 local((i & 1 ? 0.5 : -0.5) * size.x(), (i & 2 ? 0.5 : -0.5) * size.y(), (i & 4 ? 0.5 : -0.5) * size.z());
@@ -80,7 +81,7 @@ void addCuboid(Scene& sc, const Vec3& c, const Mat3& R, const Vec3& size, const 
   }
   for (int i = 0; i < 8; ++i)
     for (int bit : {1, 2, 4})
-      if (!(i & bit)) sc.lines.push_back({k[i], k[i | bit], "part cuboid"});
+      if (!(i & bit)) sc.lines.push_back({k[i], k[i | bit], "part cuboid", name});
 }
 
 std::vector<Vec3> circle(const Vec3& c, const Vec3& e1, const Vec3& e2, double r) {
@@ -92,8 +93,9 @@ std::vector<Vec3> circle(const Vec3& c, const Vec3& e1, const Vec3& e2, double r
   return pts;
 }
 
-void addCylinder(Scene& sc, const Vec3& c, const Mat3& R, const Vec3& size, const std::string& what) {
-  sc.cylinders.push_back({c, R, size});
+void addCylinder(Scene& sc, const Vec3& c, const Mat3& R, const Vec3& size, const std::string& name,
+                 const std::string& what) {
+  sc.cylinders.push_back({c, R, size, name});
   for (double end : {-0.5, 0.5})
     for (const Vec3& p : circle(c + end * size.x() * R.col(0), R.col(1), R.col(2), size.y())) sc.bounds.add(p, what);
 }
@@ -112,15 +114,16 @@ Scene buildScene(const Model& model, const DrawingOptions& opt) {
       const Vec3 c = o + part.p_BoPcm_B;
       if (!part.R_BP.allFinite() || !part.size.allFinite())
         throw std::domain_error("model drawing: " + what + ": orientation or size is not finite");
-      if (part.kind == "cuboid") addCuboid(sc, c, part.R_BP, part.size, what);
-      else if (part.kind == "hollow_cylinder") addCylinder(sc, c, part.R_BP, part.size, what);
+      const std::string name = body.name + " / " + part.name;
+      if (part.kind == "cuboid") addCuboid(sc, c, part.R_BP, part.size, name, what);
+      else if (part.kind == "hollow_cylinder") addCylinder(sc, c, part.R_BP, part.size, name, what);
       else sc.bounds.add(c, what);
       if (part.kind != "cuboid" && part.kind != "hollow_cylinder") sc.marks.push_back({c, "point-mass", part.name});
     }
   }
   for (const Joint& j : model.joints) {
     const Vec3& p = p_GoBo_G[j.child];  // the child's origin is the joint point
-    if (j.parent != kGround) sc.lines.push_back({p_GoBo_G[j.parent], p, "link"});
+    if (j.parent != kGround) sc.lines.push_back({p_GoBo_G[j.parent], p, "link", j.name});
     sc.marks.push_back({p, "joint-point", j.name});
     if (j.type != JointType::Revolute) continue;
     if (j.degenerate_axis || j.axis_P.norm() == 0) {
@@ -176,8 +179,10 @@ Sheet layout(const Bounds& b, int width) {
   sh.corner[kLateral] = Vec2(kMargin, kMargin + kTitleBand);
   sh.corner[kFront] = Vec2(3 * kMargin + sh.s * e.x(), kMargin + kTitleBand);
   sh.corner[kTop] = Vec2(kMargin, sh.corner[kLateral].y() + sh.s * e.z() + 2 * kMargin + kTitleBand);
-  sh.width = width;
-  sh.height = sh.corner[kTop].y() + sh.s * e.y() + kMargin;
+  // The legend sits below the front view; a narrow foot must not push it off the sheet.
+  constexpr double kLegendWidth = 400, kLegendHeight = 220;
+  sh.width = std::max<double>(width, sh.corner[kFront].x() + std::max(sh.s * e.y(), kLegendWidth) + kMargin);
+  sh.height = sh.corner[kTop].y() + std::max(sh.s * e.y(), kLegendHeight) + kMargin;
   return sh;
 }
 
@@ -257,7 +262,7 @@ void drawView(Svg& g, const Sheet& sh, const Scene& sc, View v, const DrawingOpt
   for (const auto& l : sc.lines) {
     const bool link = l.cls == "link";
     g.line(sh.page(v, l.a), sh.page(v, l.b),
-           tag(l.cls, v, "") + (link ? " stroke=\"#808080\" stroke-width=\"0.8\" stroke-dasharray=\"4,2\""
+           tag(l.cls, v, l.name) + (link ? " stroke=\"#808080\" stroke-width=\"0.8\" stroke-dasharray=\"4,2\""
                                      : " stroke=\"#000\" stroke-width=\"1.1\""));
   }
   for (const auto& cy : sc.cylinders) {
@@ -268,7 +273,7 @@ void drawView(Svg& g, const Sheet& sh, const Scene& sc, View v, const DrawingOpt
         std::vector<Vec2> pts;
         for (const Vec3& p : circle(ce, cy.R.col(1), cy.R.col(2), inner ? cy.size.z() : cy.size.y()))
           pts.push_back(sh.page(v, p));
-        g.polygon(pts, tag(inner ? "part cylinder-inner" : "part cylinder", v, "") + " fill=\"none\" stroke=\"#000\"" +
+        g.polygon(pts, tag(inner ? "part cylinder-inner" : "part cylinder", v, cy.name) + " fill=\"none\" stroke=\"#000\"" +
                            (inner ? " stroke-width=\"0.6\" stroke-dasharray=\"2,2\"" : " stroke-width=\"1.1\""));
       }
     }
@@ -278,7 +283,7 @@ void drawView(Svg& g, const Sheet& sh, const Scene& sc, View v, const DrawingOpt
       for (double side : {-1.0, 1.0}) {
         const Vec3 off = side * cy.size.y() * n.normalized();
         g.line(sh.page(v, cy.c - 0.5 * cy.size.x() * axis + off), sh.page(v, cy.c + 0.5 * cy.size.x() * axis + off),
-               tag("part cylinder-side", v, "") + " stroke=\"#000\" stroke-width=\"1.1\"");
+               tag("part cylinder-side", v, cy.name) + " stroke=\"#000\" stroke-width=\"1.1\"");
       }
   }
   for (const auto& ax : sc.axes) {

@@ -147,8 +147,10 @@ std::string barPlotSvg(const BarSpec& spec, std::vector<std::string>* notesOut) 
   }
   if (lo <= hi) {
     // Whole decades on a log axis (one more above for the value labels); linear axes
-    // start at 0 so bar lengths compare.
-    const double bottom = spec.logy ? std::pow(10.0, std::floor(std::log10(lo)) - (lo == hi ? 1 : 0)) : std::min(0.0, lo * 1.15);
+    // include 0 so bar lengths compare.
+    // The log axis starts a whole decade below the smallest bar so that even it has a
+    // visible length.
+    const double bottom = spec.logy ? std::pow(10.0, std::floor(std::log10(lo)) - 1) : std::min(0.0, lo * 1.15);
     double top = spec.logy ? std::pow(10.0, std::ceil(std::log10(hi)) + 1) : std::max(0.0, hi * 1.15);
     if (!(top > bottom)) top = bottom + 1;  // all bars 0 on a linear axis
     job.script += "set yrange [" + num(bottom) + ":" + num(top) + "]\n";

@@ -17,6 +17,6 @@ endfunction()
 
 footmbs_test(test_common SOURCES common/test_json.cpp common/test_fileio.cpp LIBS fmbs_common)
 
-footmbs_test(test_reports SOURCES reports/test_tables.cpp LIBS fmbs_reports)
+footmbs_test(test_reports SOURCES reports/test_tables.cpp reports/test_plots.cpp reports/test_drawing.cpp LIBS fmbs_reports)
 
 footmbs_test(test_engines SOURCES engines/test_simbody_closed_form.cpp LIBS fmbs_simbody)
