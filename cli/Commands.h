@@ -17,6 +17,7 @@ struct CliExit {
 int guarded(const std::function<int()>& body);
 
 void addCompileCommand(CLI::App& app, int& status);
+void addLoadsCommand(CLI::App& app, int& status);
 void addDiffCommand(CLI::App& app, int& status);
 
 }  // namespace footmbs::cli

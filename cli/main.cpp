@@ -27,6 +27,7 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   int status = 0;
   footmbs::cli::addCompileCommand(app, status);
+  footmbs::cli::addLoadsCommand(app, status);
   footmbs::cli::addDiffCommand(app, status);
   try {
     app.parse(argc, argv);

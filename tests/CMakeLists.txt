@@ -20,3 +20,4 @@ footmbs_test(test_common SOURCES common/test_json.cpp common/test_fileio.cpp LIB
 footmbs_test(test_reports SOURCES reports/test_tables.cpp reports/test_plots.cpp reports/test_drawing.cpp LIBS fmbs_reports)
 
 footmbs_test(test_engines SOURCES engines/test_simbody_closed_form.cpp LIBS fmbs_simbody)
+footmbs_test(test_loads SOURCES loads/test_spline.cpp loads/test_curves.cpp loads/test_files.cpp loads/test_mot.cpp loads/test_cli.cpp LIBS fmbs_loads)

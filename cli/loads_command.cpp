@@ -1,0 +1,81 @@
+// `footmbs loads ...`: the command group for stance-phase loads files.
+//   import-mot  OpenSim IK + GRF .mot files to a loads file
+//   check       read a loads file, list its curves and the jumps its outside policies make
+#include <cstdio>
+#include <filesystem>
+#include <iostream>
+
+#include "cli/Commands.h"
+#include "generator/common/FileIO.h"
+#include "loads/src/Loads.h"
+
+namespace footmbs::cli {
+
+namespace {
+
+// "$schema" of a written loads file: the repository's schema, relative to the output's
+// folder so that editors find it; a pure function of the output path.
+std::string schemaRefFor(const std::string& out) {
+  namespace fs = std::filesystem;
+  const fs::path schema = fs::path(FOOTMBS_SOURCE_DIR) / "schema" / "loads.schema.json";
+  const fs::path dir = fs::absolute(fs::path(out)).parent_path().lexically_normal();
+  const fs::path rel = schema.lexically_normal().lexically_relative(dir);
+  return rel.empty() ? schema.string() : rel.generic_string();
+}
+
+void addImportMot(CLI::App& group, int& status) {
+  auto* cmd = group.add_subcommand("import-mot", "OpenSim inverse-kinematics and ground-reaction .mot files to a loads file");
+  static std::string ik, grf, out;
+  static char side = 'r';
+  static loads::MotImportOptions opt;
+  cmd->add_option("IK", ik, "inverse kinematics .mot (ankle_angle_r, subtalar_angle_r, mtp_angle_r)")->required();
+  cmd->add_option("GRF", grf, "ground reaction .mot (ground_force_vx/vy/px..., Y up)")->required();
+  cmd->add_option("--side", side, "foot: r or l")->capture_default_str();
+  cmd->add_option("--threshold", opt.threshold_N, "vertical force (N) above which the foot is in stance")->capture_default_str();
+  cmd->add_option("--stance", opt.stance, "which usable stance phase (1 = first)")->capture_default_str();
+  cmd->add_option("--points", opt.points, "support points per curve, uniform over 0-100 %")->capture_default_str();
+  cmd->add_option("-o,--output", out, "loads file to write")->required();
+  cmd->callback([&status] {
+    status = guarded([] {
+      opt.side = side;
+      const auto r = loads::importMot(ik, grf, opt);
+      const std::string text = loads::loadsToText(r.loads, schemaRefFor(out));
+      writeFileAtomic(out, text);
+      std::cout << r.report << "wrote " << out << "\n";
+      return 0;
+    });
+  });
+}
+
+void addCheck(CLI::App& group, int& status) {
+  auto* cmd = group.add_subcommand("check", "read a loads file; list its curves and the jumps its outside policies make "
+                                            "(exit 1 if a value jumps)");
+  static std::string file;
+  cmd->add_option("LOADS", file, "loads file (schema/loads.schema.json)")->required();
+  cmd->callback([&status] {
+    status = guarded([] {
+      const auto L = loads::readLoadsFile(file);
+      std::cout << L.name << (L.synthetic ? " (synthetic)" : "") << ": stance " << L.duration_s << " s, "
+                << L.angle.size() << " angle, " << L.torque.size() << " torque, " << L.grf.size() << " grf, "
+                << L.penetration.size() << " penetration curves\n";
+      int valueJumps = 0;
+      for (const auto& j : L.jumps()) {
+        std::cout << (j.derivative_only ? "  kink: " : "  JUMP: ") << loads::describe(j) << "\n";
+        valueJumps += !j.derivative_only;
+      }
+      if (valueJumps == 0) std::cout << "  no value jumps\n";
+      return valueJumps ? 1 : 0;
+    });
+  });
+}
+
+}  // namespace
+
+void addLoadsCommand(CLI::App& app, int& status) {
+  auto* group = app.add_subcommand("loads", "stance-phase loads: import OpenSim data, check loads files");
+  group->require_subcommand(1);
+  addImportMot(*group, status);
+  addCheck(*group, status);
+}
+
+}  // namespace footmbs::cli

@@ -1,0 +1,297 @@
+#include "loads/src/LoadsJson.h"
+
+#include <cctype>
+#include <cmath>
+#include <cstdio>
+#include <sstream>
+#include <stdexcept>
+
+#include "generator/common/FileIO.h"
+#include "generator/common/InputError.h"
+#include "generator/common/Json.h"
+
+namespace footmbs::loads {
+
+namespace {
+
+struct UnitRow {
+  const char* quantity;  // angle | torque | force | length | time
+  const char* unit;
+  double to_si;
+  const char* si;
+};
+const double kDeg = M_PI / 180.0;
+const UnitRow kUnits[] = {
+    {"angle", "rad", 1, "rad"},      {"angle", "deg", kDeg, "rad"},   {"torque", "N m", 1, "N m"},
+    {"torque", "N cm", 1e-2, "N m"}, {"torque", "N mm", 1e-3, "N m"}, {"force", "N", 1, "N"},
+    {"force", "kN", 1e3, "N"},       {"length", "m", 1, "m"},         {"length", "cm", 1e-2, "m"},
+    {"length", "mm", 1e-3, "m"},     {"time", "s", 1, "s"},           {"time", "ms", 1e-3, "s"},
+};
+
+// The unit kind a curve quantity is measured in.
+const char* kindOf(const std::string& quantity) {
+  if (quantity == "angle") return "angle";
+  if (quantity == "torque" || quantity.rfind("base_moment", 0) == 0) return "torque";
+  if (quantity == "grf" || quantity.rfind("base_force", 0) == 0) return "force";
+  if (quantity == "penetration") return "length";
+  return "time";
+}
+
+const UnitRow* findUnit(const std::string& kind, const std::string& unit) {
+  for (const UnitRow& r : kUnits)
+    if (kind == r.quantity && unit == r.unit) return &r;
+  return nullptr;
+}
+
+std::string unitList(const std::string& kind) {
+  std::string s;
+  for (const UnitRow& r : kUnits)
+    if (kind == r.quantity) s += std::string(s.empty() ? "" : ", ") + "\"" + r.unit + "\"";
+  return s;
+}
+
+double unitFactor(const JsonCursor& cur, const std::string& kind, std::string* si = nullptr) {
+  const std::string unit = cur.string();
+  const UnitRow* r = findUnit(kind, unit);
+  if (!r) cur.fail("unknown " + kind + " unit; expected one of " + unitList(kind));
+  if (si) *si = r->si;
+  return r->to_si;
+}
+
+Outside parseOutside(const JsonCursor& cur) {
+  const std::string s = cur.string();
+  if (s == "zero") return Outside::Zero;
+  if (s == "hold") return Outside::Hold;
+  if (s == "error") return Outside::Error;
+  cur.fail("expected \"zero\", \"hold\" or \"error\"");
+}
+
+Curve parseCurve(const JsonCursor& cur, const std::string& owner, const std::string& quantity) {
+  cur.onlyKeys({"unit", "outside", "end_condition", "percent", "value", "source"});
+  Curve c;
+  c.pointer = cur.pointer();
+  c.owner = owner;
+  c.quantity = quantity;
+  c.unit_file = cur.at("unit").string();
+  c.to_si = unitFactor(cur.at("unit"), kindOf(quantity), &c.unit_si);
+  c.outside = parseOutside(cur.at("outside"));
+  EndCondition end = EndCondition::NotAKnot;
+  if (cur.has("end_condition")) {
+    const JsonCursor e = cur.at("end_condition");
+    const std::string s = e.string();
+    if (s == "natural") end = EndCondition::Natural;
+    else if (s != "not-a-knot") e.fail("expected \"not-a-knot\" or \"natural\"");
+  }
+  if (cur.has("source")) c.source = cur.at("source").string();
+
+  const JsonCursor px = cur.at("percent"), pv = cur.at("value");
+  px.array();
+  pv.array();
+  const std::size_t n = px.size();
+  // Sizes first: a curve of a million points is refused before it is walked.
+  if (n < 2 || n > kMaxKnots)
+    throw InputError(cur.file(), px.where(), std::to_string(n) + " points",
+                     "a curve needs 2 to " + std::to_string(kMaxKnots) + " support points");
+  if (pv.size() != n)
+    throw InputError(cur.file(), pv.where(), std::to_string(pv.size()) + " values",
+                     "must have as many entries as \"percent\" (" + std::to_string(n) + ")");
+  std::vector<double> x(n), y(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    const JsonCursor xi = px.at(i);
+    x[i] = xi.number();
+    if (x[i] < 0 || x[i] > 100) xi.fail("stance percent must lie in [0, 100]");
+    if (i > 0 && !(x[i] > x[i - 1])) xi.fail("percent must increase strictly");
+    y[i] = pv.at(i).number() * c.to_si;
+    if (!std::isfinite(y[i])) pv.at(i).fail("too large once converted to SI");
+  }
+  c.spline = CubicSpline(std::move(x), std::move(y), end);
+  return c;
+}
+
+// Joint, site and axis names become keys of the loads; a stray space or an empty name
+// would silently fail to match the model.
+void checkName(const JsonCursor& parent, const std::string& name) {
+  bool ok = !name.empty();
+  for (char ch : name) ok = ok && (std::isalnum(static_cast<unsigned char>(ch)) || ch == '_' || ch == '-');
+  if (!ok)
+    throw InputError(parent.file(), parent.pointer() + "/" + pointerEscape(name), "\"" + name + "\"",
+                     "names may contain only letters, digits, '_' and '-'");
+}
+
+std::array<Curve, 3> parseVectorCurves(const JsonCursor& cur, const std::string& what) {
+  cur.onlyKeys({"x", "y", "z"});
+  return {parseCurve(cur.at("x"), "base", what + "_x"), parseCurve(cur.at("y"), "base", what + "_y"),
+          parseCurve(cur.at("z"), "base", what + "_z")};
+}
+
+}  // namespace
+
+Curve makeCurve(const std::string& pointer, const std::string& owner, const std::string& quantity,
+                const std::string& unit, Outside outside, const std::vector<double>& percent,
+                const std::vector<double>& values, const std::string& source) {
+  const UnitRow* r = findUnit(kindOf(quantity), unit);
+  if (!r) throw std::invalid_argument("makeCurve: unknown unit " + unit);
+  Curve c;
+  c.pointer = pointer;
+  c.owner = owner;
+  c.quantity = quantity;
+  c.unit_file = unit;
+  c.unit_si = r->si;
+  c.to_si = r->to_si;
+  c.outside = outside;
+  c.source = source;
+  std::vector<double> y(values);
+  for (double& v : y) v *= r->to_si;
+  c.spline = CubicSpline(percent, std::move(y));
+  return c;
+}
+
+StanceLoads readLoadsText(const std::string& file, const std::string& text) {
+  const Json doc = parseJsonText(file, text);
+  const JsonCursor root(file, doc);
+  root.onlyKeys({"$schema", "name", "synthetic", "description", "sources", "stance_duration", "joints", "sites", "base"});
+  StanceLoads L;
+  L.file = file;
+  L.hash = fnv1a64Hex(text);
+  {
+    const JsonCursor s = root.at("$schema");
+    const std::string ref = s.string();
+    const std::string tail = "loads.schema.json";
+    if (ref.size() < tail.size() || ref.compare(ref.size() - tail.size(), tail.size(), tail) != 0)
+      s.fail("a loads file names schema/loads.schema.json");
+  }
+  L.name = root.at("name").string();
+  L.synthetic = root.at("synthetic").boolean();
+  L.description = root.at("description").string();
+  if (root.has("sources")) {
+    const JsonCursor src = root.at("sources");
+    src.array();
+    for (std::size_t i = 0; i < src.size(); ++i) L.sources.push_back(src.at(i).string());
+  }
+  {
+    const JsonCursor d = root.at("stance_duration");
+    d.onlyKeys({"value", "unit"});
+    const double v = d.at("value").positive() * unitFactor(d.at("unit"), "time");
+    if (v < kMinStanceSeconds || v > kMaxStanceSeconds) {
+      char rule[96];
+      std::snprintf(rule, sizeof rule, "stance duration must lie in [%g, %g] s", kMinStanceSeconds, kMaxStanceSeconds);
+      d.at("value").fail(rule);
+    }
+    L.duration_s = v;
+  }
+  const JsonCursor joints = root.at("joints");
+  for (const auto& [name, node] : joints.object().items()) {
+    checkName(joints, name);
+    const JsonCursor j = joints.at(name);
+    j.onlyKeys({"angle", "torque"});
+    L.angle.emplace(name, parseCurve(j.at("angle"), name, "angle"));
+    if (j.has("torque")) L.torque.emplace(name, parseCurve(j.at("torque"), name, "torque"));
+  }
+  if (root.has("sites")) {
+    const JsonCursor sites = root.at("sites");
+    for (const auto& [name, node] : sites.object().items()) {
+      checkName(sites, name);
+      const JsonCursor s = sites.at(name);
+      s.onlyKeys({"grf", "penetration"});
+      if (s.has("grf") == s.has("penetration"))
+        s.fail("a site has either \"grf\" (a force curve) or \"penetration\" (for the tissue model), not both or neither");
+      if (s.has("grf")) L.grf.emplace(name, parseCurve(s.at("grf"), name, "grf"));
+      else L.penetration.emplace(name, parseCurve(s.at("penetration"), name, "penetration"));
+    }
+  }
+  if (root.has("base")) {
+    const JsonCursor b = root.at("base");
+    b.onlyKeys({"frame", "force", "moment"});
+    if (b.at("frame").string() != "G") b.at("frame").fail("base loads are given in the model frame \"G\"");
+    if (!b.has("force") && !b.has("moment")) b.fail("base needs \"force\" or \"moment\"");
+    if (b.has("force")) L.base_force_G = parseVectorCurves(b.at("force"), "base_force");
+    if (b.has("moment")) L.base_moment_G = parseVectorCurves(b.at("moment"), "base_moment");
+  }
+  return L;
+}
+
+StanceLoads readLoadsFile(const std::string& path) { return readLoadsText(path, readInputFile(path)); }
+
+namespace {
+
+std::string num(double v) {
+  if (v == 0) return "0";  // no "-0"
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.10g", v);
+  return buf;
+}
+
+std::string str(const std::string& s) { return Json(s).dump(); }
+
+void writeCurve(std::ostringstream& o, const Curve& c, const std::string& indent) {
+  o << "{\n" << indent << "  \"unit\": " << str(c.unit_file) << ",\n";
+  o << indent << "  \"outside\": " << str(toString(c.outside)) << ",\n";
+  if (c.spline.endCondition() != EndCondition::NotAKnot)
+    o << indent << "  \"end_condition\": " << str(toString(c.spline.endCondition())) << ",\n";
+  if (!c.source.empty()) o << indent << "  \"source\": " << str(c.source) << ",\n";
+  o << indent << "  \"percent\": [";
+  const auto& x = c.spline.knots();
+  for (std::size_t i = 0; i < x.size(); ++i) o << (i ? ", " : "") << num(x[i]);
+  o << "],\n" << indent << "  \"value\": [";
+  const auto& y = c.spline.values();
+  for (std::size_t i = 0; i < y.size(); ++i) o << (i ? ", " : "") << num(y[i] / c.to_si);
+  o << "]\n" << indent << "}";
+}
+
+}  // namespace
+
+std::string loadsToText(const StanceLoads& L, const std::string& schema_ref) {
+  std::ostringstream o;
+  o << "{\n  \"$schema\": " << str(schema_ref) << ",\n";
+  o << "  \"name\": " << str(L.name) << ",\n";
+  o << "  \"synthetic\": " << (L.synthetic ? "true" : "false") << ",\n";
+  o << "  \"description\": " << str(L.description) << ",\n";
+  if (!L.sources.empty()) {
+    o << "  \"sources\": [";
+    for (std::size_t i = 0; i < L.sources.size(); ++i) o << (i ? ",\n    " : "\n    ") << str(L.sources[i]);
+    o << "\n  ],\n";
+  }
+  o << "  \"stance_duration\": {\"value\": " << num(L.duration_s) << ", \"unit\": \"s\"},\n";
+  o << "  \"joints\": {";
+  bool first = true;
+  for (const auto& [name, c] : L.angle) {
+    o << (first ? "\n" : ",\n") << "    " << str(name) << ": {\n      \"angle\": ";
+    writeCurve(o, c, "      ");
+    if (auto t = L.torque.find(name); t != L.torque.end()) {
+      o << ",\n      \"torque\": ";
+      writeCurve(o, t->second, "      ");
+    }
+    o << "\n    }";
+    first = false;
+  }
+  o << (first ? "}" : "\n  }");
+  if (!L.grf.empty() || !L.penetration.empty()) {
+    o << ",\n  \"sites\": {";
+    first = true;
+    for (const auto* m : {&L.grf, &L.penetration})
+      for (const auto& [name, c] : *m) {
+        o << (first ? "\n" : ",\n") << "    " << str(name) << ": {\"" << (m == &L.grf ? "grf" : "penetration") << "\": ";
+        writeCurve(o, c, "    ");
+        o << "}";
+        first = false;
+      }
+    o << "\n  }";
+  }
+  if (L.base_force_G || L.base_moment_G) {
+    o << ",\n  \"base\": {\n    \"frame\": \"G\"";
+    for (const auto& [key, v] : {std::pair{"force", &L.base_force_G}, std::pair{"moment", &L.base_moment_G}}) {
+      if (!*v) continue;
+      o << ",\n    \"" << key << "\": {";
+      for (int i = 0; i < 3; ++i) {
+        o << (i ? ",\n" : "\n") << "      \"" << "xyz"[i] << "\": ";
+        writeCurve(o, (**v)[i], "      ");
+      }
+      o << "\n    }";
+    }
+    o << "\n  }";
+  }
+  o << "\n}\n";
+  return o.str();
+}
+
+}  // namespace footmbs::loads

@@ -1,0 +1,80 @@
+#include "loads/src/StanceLoads.h"
+
+#include <cmath>
+#include <cstdio>
+#include <stdexcept>
+
+#include "generator/common/InputError.h"
+
+namespace footmbs::loads {
+
+std::vector<const Curve*> StanceLoads::curves() const {
+  std::vector<const Curve*> all;
+  for (const auto* m : {&angle, &torque, &grf, &penetration})
+    for (const auto& [name, c] : *m) all.push_back(&c);
+  for (const auto* b : {&base_force_G, &base_moment_G})
+    if (*b)
+      for (const Curve& c : **b) all.push_back(&c);
+  return all;
+}
+
+std::vector<CurveJump> StanceLoads::jumps() const {
+  std::vector<CurveJump> out;
+  for (const Curve* c : curves())
+    for (CurveJump& j : c->jumps(perPercentToPerSecond())) out.push_back(std::move(j));
+  return out;
+}
+
+namespace {
+
+CubicSpline::Eval at(const StanceLoads& loads, const Curve& c, double percent) {
+  try {
+    return c.evalPercent(percent);
+  } catch (const std::out_of_range&) {
+    char value[64];
+    std::snprintf(value, sizeof value, "%g %%", percent);
+    char rule[160];
+    std::snprintf(rule, sizeof rule, "sampled outside the curve's support [%g, %g] %% and its outside policy is \"error\"",
+                  c.spline.front(), c.spline.back());
+    throw InputError(loads.file.empty() ? loads.name : loads.file, c.pointer, value, rule);
+  }
+}
+
+}  // namespace
+
+Sample sample(const StanceLoads& loads, double percent) {
+  if (!std::isfinite(percent)) throw std::invalid_argument("sample: percent is not finite");
+  Sample s;
+  s.percent = percent;
+  s.time_s = percent / 100.0 * loads.duration_s;
+  const double k = loads.perPercentToPerSecond();
+  for (const auto& [joint, c] : loads.angle) {
+    const auto e = at(loads, c, percent);
+    s.q[joint] = e.value;
+    s.qdot[joint] = e.d1 * k;
+    s.qddot[joint] = e.d2 * k * k;
+  }
+  for (const auto& [joint, c] : loads.torque) s.tau[joint] = at(loads, c, percent).value;
+  for (const auto& [site, c] : loads.grf) s.grf[site] = at(loads, c, percent).value;
+  for (const auto& [site, c] : loads.penetration) {
+    const auto e = at(loads, c, percent);
+    s.penetration[site] = e.value;
+    s.penetration_rate[site] = e.d1 * k;
+  }
+  for (int i = 0; i < 3; ++i) {
+    if (loads.base_force_G) s.base_force_G[i] = at(loads, (*loads.base_force_G)[i], percent).value;
+    if (loads.base_moment_G) s.base_moment_G[i] = at(loads, (*loads.base_moment_G)[i], percent).value;
+  }
+  return s;
+}
+
+std::string describe(const CurveJump& j) {
+  const char* what = j.derivative_order == 0 ? "value" : j.derivative_order == 1 ? "first derivative" : "second derivative";
+  char buf[320];
+  std::snprintf(buf, sizeof buf, "%s (%s %s): %s jumps by %.6g %s at %g %%%s", j.curve_pointer.c_str(), j.owner.c_str(),
+                j.quantity.c_str(), what, j.size, j.unit.c_str(), j.percent,
+                j.at_stance_boundary ? " (stance boundary)" : "");
+  return buf;
+}
+
+}  // namespace footmbs::loads

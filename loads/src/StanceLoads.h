@@ -1,0 +1,55 @@
+#pragma once
+// The loads of one stance phase, parsed and in SI: what the verifier drives both
+// engines with, as the thesis did (section 4.4-4.5). Stance runs from 0 % (heel
+// strike) to 100 % (toe-off); time t = percent / 100 * duration_s, so the chain rule
+// gives d/dt = (100 / duration_s) d/d%.
+#include <Eigen/Core>
+#include <array>
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "loads/src/Curve.h"
+
+namespace footmbs::loads {
+
+using Vec3 = Eigen::Vector3d;
+
+struct StanceLoads {
+  std::string name, file, hash;      // hash: FNV-1a of the file's bytes (empty if built in memory)
+  bool synthetic = false;
+  std::string description;
+  std::vector<std::string> sources;
+  double duration_s = 0;
+  std::map<std::string, Curve> angle, torque;   // by joint name; rad, N m
+  std::map<std::string, Curve> grf;             // by site name: vertical force on the foot, N, pushing
+                                                // it up (along -z of the model frame G)
+  std::map<std::string, Curve> penetration;     // by site name: tissue penetration, m
+  // Base (leg) load at the base body's origin, in G: x, y, z curves.
+  std::optional<std::array<Curve, 3>> base_force_G, base_moment_G;
+
+  double perPercentToPerSecond() const { return 100.0 / duration_s; }
+  // Every curve, in file order of kinds: angles, torques, grf, penetration, base.
+  std::vector<const Curve*> curves() const;
+  // All jumps and kinks of all curves (see Curve::jumps), ordered by curve then percent.
+  std::vector<CurveJump> jumps() const;
+};
+
+struct Sample {
+  double percent = 0, time_s = 0;
+  std::map<std::string, double> q, qdot, qddot, tau;                 // by joint
+  std::map<std::string, double> grf, penetration, penetration_rate;  // by site
+  Vec3 base_force_G = Vec3::Zero(), base_moment_G = Vec3::Zero();
+};
+
+// All curves at `percent`. A curve whose policy is `error` sampled outside its support
+// throws InputError(file, curve pointer, percent, rule). A non-finite percent throws
+// std::invalid_argument.
+Sample sample(const StanceLoads& loads, double percent);
+
+// Short text for a jump, e.g.
+// "/joints/MP/angle (MP angle): value jumps by -0.2618 rad at 93 % (outside: zero)".
+std::string describe(const CurveJump& j);
+
+}  // namespace footmbs::loads

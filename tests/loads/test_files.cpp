@@ -1,0 +1,263 @@
+// Loads files: the default synthetic loads against the figures they are shaped to, a
+// writer round trip, and bad input reported by JSON pointer.
+#include <catch2/catch.hpp>
+
+#include <cmath>
+#include <map>
+
+#include "generator/common/InputError.h"
+#include "loads/src/Loads.h"
+#include "tests/loads/LoadsTestFiles.h"
+#include "tests/support/Cli.h"
+
+using namespace footmbs::loads;
+
+namespace {
+
+const StanceLoads& synthetic() {
+  static const StanceLoads L = readLoadsFile(footmbs::test::sourcePath("loads/stance-synthetic.json"));
+  return L;
+}
+
+// Max of a curve over [0, 100] (dense grid, refined by golden section), and where.
+std::pair<double, double> curveMax(const Curve& c) {
+  double best = -1e300, at = 0;
+  for (int k = 0; k <= 10000; ++k) {
+    const double v = c.evalPercent(k / 100.0).value;
+    if (v > best) best = v, at = k / 100.0;
+  }
+  double a = std::max(0.0, at - 0.01), b = std::min(100.0, at + 0.01);
+  const double g = (std::sqrt(5.0) - 1) / 2;
+  for (int i = 0; i < 60; ++i) {
+    const double c1 = b - g * (b - a), d1 = a + g * (b - a);
+    if (c.evalPercent(c1).value > c.evalPercent(d1).value) b = d1;
+    else a = c1;
+  }
+  return {std::max(best, c.evalPercent((a + b) / 2).value), (a + b) / 2};
+}
+
+double onset(const Curve& c, double fraction, double peak) {
+  for (int k = 0; k <= 10000; ++k)
+    if (c.evalPercent(k / 100.0).value > fraction * peak) return k / 100.0;
+  return 1e9;
+}
+
+}  // namespace
+
+TEST_CASE("synthetic loads: every joint and site, declared synthetic, no jumps", "[synthetic]") {
+  const auto& L = synthetic();
+  CHECK(L.synthetic);
+  CHECK(L.description.find("SYNTHETIC") != std::string::npos);
+  CHECK(L.description.find("Table 4.5.1") != std::string::npos);
+  CHECK(L.duration_s == Approx(0.79));
+  for (const char* j : {"TC", "TCN", "TT", "1T", "3T", "4T", "5T", "MP"}) {
+    CHECK(L.angle.count(j) == 1);
+    CHECK(L.torque.count(j) == 1);
+  }
+  CHECK(L.angle.size() == 8);
+  CHECK(L.grf.size() == 7);
+  CHECK(L.penetration.empty());
+  CHECK(L.hash.size() == 16);
+  for (const auto& j : L.jumps()) INFO(describe(j));
+  CHECK(L.jumps().empty());
+}
+
+TEST_CASE("synthetic site forces peak at thesis Table 4.5.1, never pull, load heel first and toe last", "[synthetic]") {
+  const auto& L = synthetic();
+  const std::map<std::string, double> table = {{"TCN", 442.35}, {"1T", 37.43}, {"2T", 146.70}, {"3T", 165.40},
+                                               {"4T", 154.96},  {"5T", 180.25}, {"MP", 92.16}};
+  std::map<std::string, double> start, peakAt;
+  for (const auto& [site, peak] : table) {
+    const Curve& c = L.grf.at(site);
+    const auto [mx, at] = curveMax(c);
+    INFO(site);
+    CHECK(mx == Approx(peak).margin(0.005));
+    peakAt[site] = at;
+    start[site] = onset(c, 0.01, peak);
+    for (int k = 0; k <= 2000; ++k) CHECK(c.evalPercent(k / 20.0).value >= -1e-9);
+    // Exactly unloaded at heel strike and toe-off, so policy "zero" jumps nowhere.
+    CHECK(c.evalPercent(0).value == Approx(0).margin(1e-9));
+    CHECK(c.evalPercent(100).value == Approx(0).margin(1e-9));
+  }
+  for (const char* head : {"1T", "2T", "3T", "4T", "5T"}) {
+    INFO(head);
+    CHECK(start["TCN"] < start[head]);
+    CHECK(start[head] < start["MP"]);
+    CHECK(peakAt["TCN"] < peakAt[head]);
+    CHECK(peakAt[head] < peakAt["MP"]);
+  }
+}
+
+TEST_CASE("synthetic total vertical force has the double hump of walking", "[synthetic]") {
+  const auto& L = synthetic();
+  std::vector<double> total;
+  for (int k = 0; k <= 1000; ++k) {
+    double f = 0;
+    for (const auto& [site, c] : L.grf) f += c.evalPercent(k / 10.0).value;
+    total.push_back(f);
+  }
+  std::vector<int> maxima, minima;
+  for (int k = 1; k < 1000; ++k) {
+    // Extrema of the loaded foot only: the 10 printed digits leave ~1e-9 N ripples
+    // where every force is 0.
+    if (total[k] < 1) continue;
+    if (total[k] > total[k - 1] && total[k] >= total[k + 1]) maxima.push_back(k);
+    if (total[k] < total[k - 1] && total[k] <= total[k + 1]) minima.push_back(k);
+  }
+  REQUIRE(maxima.size() == 2);
+  REQUIRE(minima.size() == 1);
+  const double p1 = total[maxima[0]], p2 = total[maxima[1]], dip = total[minima[0]];
+  INFO("peaks " << p1 << " at " << maxima[0] / 10.0 << " %, " << p2 << " at " << maxima[1] / 10.0 << " %, dip " << dip);
+  CHECK(maxima[0] / 10.0 < 35);
+  CHECK(maxima[1] / 10.0 > 65);
+  CHECK(minima[0] > maxima[0]);
+  CHECK(minima[0] < maxima[1]);
+  CHECK(dip < 0.85 * std::min(p1, p2));
+  // Body weight of walking: peaks 1.0-1.3 of ~700 N as in the subject01 data.
+  CHECK(p1 > 650);
+  CHECK(p2 > 650);
+}
+
+TEST_CASE("synthetic angle ranges are those of real gait", "[synthetic]") {
+  const auto& L = synthetic();
+  const auto range = [&](const char* j) { return footmbs::test::angleRangeDeg(L, j); };
+  CHECK(range("TC").first == Approx(-4).margin(0.01));
+  CHECK(range("TC").second == Approx(16).margin(0.01));
+  CHECK(range("TCN").first == Approx(-7).margin(0.01));
+  CHECK(range("TCN").second == Approx(13).margin(0.01));
+  CHECK(L.angle.at("MP").evalPercent(100).value * 180 / M_PI == Approx(30).margin(0.5));
+  CHECK(L.angle.at("MP").evalPercent(40).value * 180 / M_PI == Approx(0).margin(1));
+  for (const char* j : {"TT", "1T", "3T", "4T", "5T"}) {
+    INFO(j);
+    CHECK(range(j).first > -5);
+    CHECK(range(j).second < 6);
+    CHECK(range(j).second - range(j).first > 2);
+  }
+}
+
+TEST_CASE("synthetic torques are the quasi-static balance of the site forces (docs/loads.md)", "[synthetic]") {
+  // Recomputed here from the documented moment arms (thesis A_x, m).
+  const auto& L = synthetic();
+  const std::map<std::string, double> siteX = {{"TCN", -0.050}, {"1T", 0.1371}, {"2T", 0.1461}, {"3T", 0.1395},
+                                               {"4T", 0.1266},  {"5T", 0.1180},  {"MP", 0.1671}};
+  const std::map<std::string, std::pair<double, std::vector<std::string>>> joints = {
+      {"TC", {0.0, {"TCN", "1T", "2T", "3T", "4T", "5T", "MP"}}}, {"TT", {0.0344, {"1T", "2T", "3T", "4T", "5T", "MP"}}},
+      {"1T", {0.0770, {"1T", "MP"}}}, {"3T", {0.0699, {"3T"}}}, {"4T", {0.0577, {"4T"}}},
+      {"5T", {0.0507, {"5T"}}},       {"MP", {0.1371, {"MP"}}}};
+  double tcMin = 0;
+  for (double p = 0; p <= 100; p += 0.5) {
+    const auto s = sample(L, p);
+    for (const auto& [j, def] : joints) {
+      double tau = 0;
+      for (const auto& site : def.second) tau -= (siteX.at(site) - def.first) * s.grf.at(site);
+      INFO(j << " at " << p << " %");
+      CHECK(s.tau.at(j) == Approx(tau).margin(1e-6));
+    }
+    CHECK(s.tau.at("TCN") == Approx(0.010 * s.grf.at("TCN")).margin(1e-6));
+    tcMin = std::min(tcMin, s.tau.at("TC"));
+  }
+  // Ankle plantarflexor moment late in stance: about 1.4 N m/kg for 70 kg.
+  CHECK(tcMin < -80);
+  CHECK(tcMin > -110);
+}
+
+TEST_CASE("loads writer: same loads give the same bytes and read back to the same curves", "[file]") {
+  const auto& L = synthetic();
+  const std::string a = loadsToText(L, "../schema/loads.schema.json"), b = loadsToText(L, "../schema/loads.schema.json");
+  CHECK(a == b);
+  const auto R = readLoadsText("roundtrip.json", a);
+  CHECK(R.name == L.name);
+  CHECK(R.synthetic == L.synthetic);
+  CHECK(R.description == L.description);
+  CHECK(R.sources == L.sources);
+  REQUIRE(R.curves().size() == L.curves().size());
+  for (double p = 0; p <= 100; p += 3.3) {
+    const auto x = sample(L, p), y = sample(R, p);
+    for (const auto& [j, v] : x.q) CHECK(y.q.at(j) == Approx(v).margin(1e-10));
+    for (const auto& [j, v] : x.tau) CHECK(y.tau.at(j) == Approx(v).margin(1e-7));
+    for (const auto& [s, v] : x.grf) CHECK(y.grf.at(s) == Approx(v).margin(1e-7));
+  }
+  CHECK(loadsToText(R, "../schema/loads.schema.json") == a);
+}
+
+namespace {
+
+struct BadCase {
+  const char* name;
+  std::string text;
+  std::string where;  // expected JSON pointer or LINE:COL
+  std::string rulePart;
+};
+
+std::string replaced(std::string s, const std::string& from, const std::string& to) {
+  const auto at = s.find(from);
+  REQUIRE(at != std::string::npos);
+  return s.replace(at, from.size(), to);
+}
+
+std::string bigCurve(std::size_t n) {
+  std::string pct, val;
+  for (std::size_t i = 0; i < n; ++i) {
+    pct += (i ? "," : "") + std::to_string(100.0 * i / (n - 1));
+    val += i ? ",0" : "0";
+  }
+  return "{\"$schema\": \"loads.schema.json\", \"name\": \"t\", \"synthetic\": true, \"description\": \"d\", "
+         "\"stance_duration\": {\"value\": 1, \"unit\": \"s\"}, \"joints\": {\"TC\": {\"angle\": {\"unit\": \"rad\", "
+         "\"outside\": \"zero\", \"percent\": [" + pct + "], \"value\": [" + val + "]}}}}";
+}
+
+}  // namespace
+
+TEST_CASE("bad loads files give one line naming file, pointer, value and rule", "[file][bad]") {
+  const std::string good = footmbs::test::mpLoadsText("zero", {20, 40, 60, 93}, {0, 2, 6, 15});
+  REQUIRE_NOTHROW(readLoadsText("x.json", good));
+  const std::vector<BadCase> cases = {
+      {"malformed", replaced(good, "\"name\": \"t\",", "\"name\": \"t\""), "1:", "malformed JSON"},
+      {"unknown unit", replaced(good, "\"unit\": \"deg\"", "\"unit\": \"grad\""), "/joints/MP/angle/unit", "unknown angle unit"},
+      {"force unit on an angle", replaced(good, "\"unit\": \"deg\"", "\"unit\": \"N\""), "/joints/MP/angle/unit", "unknown angle unit"},
+      {"bad policy", replaced(good, "\"outside\": \"zero\"", "\"outside\": \"clip\""), "/joints/MP/angle/outside", "\"zero\", \"hold\" or \"error\""},
+      {"no policy", replaced(good, "\"outside\": \"zero\", ", ""), "/joints/MP/angle", "missing required field \"outside\""},
+      {"decreasing", replaced(good, "[20, 40, 60, 93]", "[20, 60, 40, 93]"), "/joints/MP/angle/percent/2", "increase strictly"},
+      {"repeated knot", replaced(good, "[20, 40, 60, 93]", "[20, 40, 40, 93]"), "/joints/MP/angle/percent/2", "increase strictly"},
+      {"beyond stance", replaced(good, "[20, 40, 60, 93]", "[20, 40, 60, 101]"), "/joints/MP/angle/percent/3", "[0, 100]"},
+      {"lengths differ", replaced(good, "[0, 2, 6, 15]", "[0, 2, 6]"), "/joints/MP/angle/value", "as many entries"},
+      {"one point", replaced(replaced(good, "[20, 40, 60, 93]", "[20]"), "[0, 2, 6, 15]", "[0]"), "/joints/MP/angle/percent", "2 to 100000"},
+      {"string value", replaced(good, "[0, 2, 6, 15]", "[0, 2, \"6\", 15]"), "/joints/MP/angle/value/2", "expected a number"},
+      {"unknown key", replaced(good, "\"outside\"", "\"outsid\": 1, \"outside\""), "/joints/MP/angle/outsid", "unknown field"},
+      {"negative duration", replaced(good, "\"value\": 0.8", "\"value\": -0.8"), "/stance_duration/value", "> 0"},
+      {"absurd duration", replaced(good, "\"value\": 0.8", "\"value\": 8000"), "/stance_duration/value", "[0.001, 60] s"},
+      {"no schema", replaced(good, "\"$schema\": \"../schema/loads.schema.json\", ", ""), "/", "\"$schema\""},
+      {"other schema", replaced(good, "loads.schema.json", "anatomy.schema.json"), "/$schema", "loads.schema.json"},
+      {"bad joint name", replaced(good, "\"MP\"", "\"M P\""), "/joints/M P", "names may contain"},
+      {"site with both", replaced(good, "\"joints\"", "\"sites\": {\"TCN\": {}}, \"joints\""), "/sites/TCN", "either \"grf\""},
+      {"base frame", replaced(good, "\"joints\"", "\"base\": {\"frame\": \"B\", \"force\": {}}, \"joints\""), "/base/frame", "model frame"},
+      {"duplicate key", replaced(good, "\"name\": \"t\",", "\"name\": \"t\", \"name\": \"u\","), "1:", "duplicate key"},
+      {"too many knots", bigCurve(kMaxKnots + 1), "/joints/TC/angle/percent", "2 to 100000"},
+  };
+  for (const auto& c : cases) {
+    INFO(c.name);
+    try {
+      readLoadsText("bad.json", c.text);
+      FAIL("accepted");
+    } catch (const footmbs::InputError& e) {
+      const std::string msg = e.what();
+      CHECK(e.file() == "bad.json");
+      CHECK(e.where().rfind(c.where, 0) == 0);
+      CHECK(msg.find(c.rulePart) != std::string::npos);
+      CHECK(msg.find('\n') == std::string::npos);
+      CHECK(msg.rfind("bad.json:", 0) == 0);
+    }
+  }
+}
+
+TEST_CASE("a curve of a million knots is refused quickly with a clear line", "[file][bad]") {
+  try {
+    readLoadsText("huge.json", bigCurve(1000000));
+    FAIL("accepted");
+  } catch (const footmbs::InputError& e) {
+    CHECK(e.where() == "/joints/TC/angle/percent");
+    CHECK(e.value() == "1000000 points");
+  }
+  // The limit itself is accepted.
+  CHECK(readLoadsText("limit.json", bigCurve(kMaxKnots)).angle.at("TC").spline.knots().size() == kMaxKnots);
+}
