@@ -11,7 +11,6 @@ add_library(fmbs_model STATIC
 target_link_libraries(fmbs_model PUBLIC fmbs_common Eigen3::Eigen)
 
 # The anatomy compiler: parse -> validate -> derive -> compile.
-# (stage sources are added here by the generator work)
 add_library(fmbs_generator STATIC
   parse/Units.cpp
   parse/AnatomyParser.cpp

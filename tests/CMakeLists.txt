@@ -16,6 +16,8 @@ function(footmbs_test name)
 endfunction()
 
 footmbs_test(test_common SOURCES common/test_json.cpp common/test_fileio.cpp LIBS fmbs_common)
+footmbs_test(test_generator SOURCES generator/test_inertia.cpp generator/test_axes.cpp generator/test_compile.cpp
+  generator/test_bad_input.cpp generator/test_schema.cpp LIBS fmbs_generator)
 
 footmbs_test(test_reports SOURCES reports/test_tables.cpp reports/test_plots.cpp reports/test_drawing.cpp LIBS fmbs_reports)
 

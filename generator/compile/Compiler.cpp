@@ -126,7 +126,12 @@ private:
           break;
       }
       carried.j.parent = h.name;
-      joints_.push_back(hj);
+      // Listed just before the joint it carries, so the body order follows the branch.
+      for (auto it = joints_.begin(); it != joints_.end(); ++it)
+        if (it->j.name == h.carries) {
+          joints_.insert(it, hj);
+          break;
+        }
     }
   }
 
