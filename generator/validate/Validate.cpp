@@ -231,7 +231,7 @@ public:
       if (s.tissue.n) positive(*s.tissue.n);
     }
 
-    if (a_.helpers) helpers(bodies, jointSet, jointOfChild);
+    if (a_.helpers) helpers(bodies, jointSet);
     if (a_.published) published();
   }
 
@@ -290,8 +290,7 @@ public:
     positive(t.reference_rate);
   }
 
-  void helpers(std::set<std::string>& bodies, std::set<std::string>& jointSet,
-               std::map<std::string, const JointSpec*>& jointOfChild) {
+  void helpers(std::set<std::string>& bodies, std::set<std::string>& jointSet) {
     const HelpersSpec& h = *a_.helpers;
     std::map<std::string, std::string> rootOfHelper;   // helper -> the real body it hangs from
     std::set<std::string> carried;
@@ -321,7 +320,6 @@ public:
         estimate(*hp.own_axis);
       }
     }
-    (void)jointOfChild;
   }
 
   void published() const {
