@@ -19,6 +19,17 @@ footmbs_test(test_common SOURCES common/test_json.cpp common/test_fileio.cpp LIB
 footmbs_test(test_generator SOURCES generator/test_inertia.cpp generator/test_axes.cpp generator/test_compile.cpp
   generator/test_bad_input.cpp generator/test_schema.cpp LIBS fmbs_generator)
 
+# Random models, states and loads shared by the engine tests and the benchmarks.
+add_library(fmbs_test_support STATIC support/RandomTree.cpp)
+target_link_libraries(fmbs_test_support PUBLIC fmbs_loading)
+
+footmbs_test(test_aba SOURCES aba/test_aba_closed_form.cpp aba/test_aba_paths.cpp aba/test_aba_energy.cpp
+  aba/test_aba_trouble.cpp LIBS fmbs_aba fmbs_test_support fmbs_generator)
+# Counts every operator new: a separate executable so no other test's allocations count.
+add_executable(test_aba_alloc aba/test_aba_alloc.cpp)
+target_link_libraries(test_aba_alloc PRIVATE fmbs_aba fmbs_test_support fmbs_generator)
+add_test(NAME test_aba_alloc COMMAND test_aba_alloc WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
+
 footmbs_test(test_reports SOURCES reports/test_tables.cpp reports/test_plots.cpp reports/test_drawing.cpp LIBS fmbs_reports)
 
 footmbs_test(test_engines SOURCES engines/test_simbody_closed_form.cpp LIBS fmbs_simbody)

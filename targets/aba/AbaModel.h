@@ -1,0 +1,110 @@
+#pragma once
+// The engine's precomputed, immutable view of a Model (AbaModel) and its per-call
+// scratch (AbaData), Featherstone's model/data split: one AbaModel may serve many
+// threads, each with its own AbaData.
+//
+// Engine bodies. Welded bodies are merged into their parent at construction (their mass
+// properties add up, their stations move to the parent's frame), so the engine only
+// knows mobilized bodies: revolute ones and free roots. Whatever is welded to ground
+// forms the "base" F0: its frame has G's axes and its origin at the root body's origin
+// when body 0 is welded to ground (the leg), else at Go. A prescribed base motion moves
+// F0 (Loading::base_motion); otherwise F0 is at rest.
+//
+// Engine frames. A revolute body's engine frame E has its origin at the body origin Bo
+// (= the joint point, on the axis) and its z axis along the joint axis, so that the
+// motion subspace is S = e_z: the projected inertia's zero row and column and the
+// hinge inertia D = IA(2,2) come for free. A free root's engine frame is B itself.
+// Results that leave the engine (q'', energies, station points in G) do not depend on
+// this choice.
+#include <Eigen/Cholesky>
+#include <cstdint>
+#include <vector>
+
+#include "generator/model/Model.h"
+#include "targets/aba/Spatial.h"
+
+namespace footmbs::aba {
+
+enum class Mobility : std::uint8_t { Revolute, Free };
+
+struct EngineBody {
+  int parent = -1;              // engine index, or -1 for the base F0
+  Mobility type = Mobility::Revolute;
+  bool degenerate = false;      // zero axis: S = 0, so D = 0 and q'' is not finite
+  int joint = -1;               // Model joint index
+  int qi = 0, vi = 0;           // offsets into q, v
+  double stiffness = 0, damping = 0, q_rest = 0;
+  Mat3 E_J = Mat3::Identity();  // joint frame's coordinates from the parent engine frame's (q = 0)
+  Vec3 r = Vec3::Zero();        // joint point in the parent engine frame
+  RigidInertia I;               // this body and all welded to it, in its engine frame
+};
+
+// Where a Model body lives in the engine: engine body (or -1 = base F0) and its pose there.
+struct BodyPlacement {
+  int engine = -1;
+  Mat3 R_EB = Mat3::Identity();
+  Vec3 p_EoBo_E = Vec3::Zero();
+};
+
+class AbaModel {
+ public:
+  // Throws std::invalid_argument for a model the engine cannot represent (a free joint
+  // below another body, a non-finite axis or inertia).
+  explicit AbaModel(const Model& model);
+  const Model& model() const { return model_; }
+
+  int size() const { return static_cast<int>(bodies_.size()); }
+  const std::vector<EngineBody>& bodies() const { return bodies_; }
+  const BodyPlacement& placement(int modelBody) const { return placement_[modelBody]; }
+  // Station of a Model body, in its engine body's frame.
+  Vec3 stationInEngine(int modelBody, const Vec3& p_BoS_B) const {
+    const BodyPlacement& pl = placement_[modelBody];
+    return pl.p_EoBo_E + pl.R_EB * p_BoS_B;
+  }
+  const std::vector<Vec3>& siteStations() const { return site_p_EoS_E_; }   // per Model site
+  const Vec3& baseOrigin() const { return p_GoF0_G_; }
+  const RigidInertia& baseInertia() const { return base_inertia_; }  // all welded to ground, in F0
+  // True if body 0 is welded to ground, the only base a prescribed motion may drive.
+  bool weldedBase() const { return welded_base_; }
+  int rootEngineBody() const { return root_engine_; }  // engine body of Model body 0, or -1
+
+ private:
+  Model model_;
+  std::vector<EngineBody> bodies_;
+  std::vector<BodyPlacement> placement_;
+  std::vector<Vec3> site_p_EoS_E_;
+  Vec3 p_GoF0_G_ = Vec3::Zero();
+  RigidInertia base_inertia_;
+  bool welded_base_ = false;
+  int root_engine_ = -1;
+};
+
+// Per-body scratch of all three algorithms.
+struct BodyScratch {
+  Transform X;                  // X_{i <- parent}
+  Mat3 R_GE;                    // orientation in G
+  Vec3 p_GoEo_G;                // origin in G
+  Vec3 w, v;                    // spatial velocity (engine frame)
+  Vec3 cw, cv;                  // velocity-product acceleration c_i
+  Vec3 xn, xf;                  // external force (engine frame, about Eo)
+  Inertia IA;                   // articulated (ABA) or composite (CRBA) inertia
+  Vec3 pn, pf;                  // bias force pA
+  Vec3 Un, Uf;                  // U = IA S (revolute)
+  double D = 0, Dinv = 0, u = 0, tau = 0;
+  Vec3 aw, av;                  // spatial acceleration (apparent: gravity as -g of F0)
+  Vec3 fn, ff;                  // RNEA body force
+  double qdd = 0;
+};
+
+class AbaData {
+ public:
+  explicit AbaData(const AbaModel& model);
+  std::vector<BodyScratch> body;
+  // The base F0 at this instant: velocity and apparent acceleration in F0 (= G axes).
+  Vec3 base_w, base_v, base_aw, base_av;
+  Eigen::MatrixXd M;      // CRBA scratch
+  Eigen::VectorXd h, rhs;
+  Eigen::LLT<Eigen::MatrixXd> llt;
+};
+
+}  // namespace footmbs::aba

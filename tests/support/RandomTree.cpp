@@ -1,0 +1,185 @@
+#include "tests/support/RandomTree.h"
+
+#include <Eigen/Geometry>
+#include <cmath>
+#include <string>
+
+namespace footmbs::test {
+namespace {
+
+double uniform(std::mt19937_64& rng, double lo, double hi) {
+  return std::uniform_real_distribution<double>(lo, hi)(rng);
+}
+Vec3 uniformVec(std::mt19937_64& rng, double half) {
+  return Vec3(uniform(rng, -half, half), uniform(rng, -half, half), uniform(rng, -half, half));
+}
+Vec3 unitVec(std::mt19937_64& rng) {
+  std::normal_distribution<double> n;
+  Vec3 v;
+  do v = Vec3(n(rng), n(rng), n(rng));
+  while (v.norm() < 1e-3);
+  return v.normalized();
+}
+Eigen::Quaterniond unitQuat(std::mt19937_64& rng) {
+  std::normal_distribution<double> n;
+  Eigen::Quaterniond q;
+  do q = Eigen::Quaterniond(n(rng), n(rng), n(rng), n(rng));
+  while (q.norm() < 1e-3);
+  return q.normalized();
+}
+bool chance(std::mt19937_64& rng, double p) { return uniform(rng, 0, 1) < p; }
+
+}  // namespace
+
+Model randomTree(std::uint64_t seed, const RandomTreeOptions& o) {
+  std::mt19937_64 rng(seed);
+  Model m;
+  m.name = "random-" + std::to_string(seed);
+  const int nb = o.bodies < 1 ? 1 : o.bodies;
+  std::vector<int> parent(nb, kGround);
+  std::vector<bool> hasChild(nb, false);
+  for (int b = 1; b < nb; ++b) {
+    parent[b] = std::uniform_int_distribution<int>(0, b - 1)(rng);
+    hasChild[parent[b]] = true;
+  }
+  for (int b = 0; b < nb; ++b) {
+    Body body;
+    body.name = "b" + std::to_string(b);
+    body.parent_joint = b;
+    // A massless body only where its subtree carries mass (it has children).
+    const bool massless = hasChild[b] && b > 0 && chance(rng, 0.08);
+    if (!massless) {
+      body.mass = uniform(rng, 0.05, 2.0);
+      const double L = uniform(rng, 0.02, 0.15);
+      const double I1 = body.mass * L * L * uniform(rng, 0.02, 0.2);
+      const double I2 = body.mass * L * L * uniform(rng, 0.02, 0.2);
+      const double lo = std::abs(I1 - I2), hi = I1 + I2;
+      const double I3 = lo + (hi - lo) * uniform(rng, 0.1, 0.9);
+      const Mat3 R = unitQuat(rng).toRotationMatrix();
+      body.I_Bcm_B = R * Vec3(I1, I2, I3).asDiagonal() * R.transpose();
+      body.p_BoBcm_B = uniformVec(rng, 0.05);
+    }
+    m.bodies.push_back(body);
+
+    Joint j;
+    j.name = "j" + std::to_string(b);
+    j.parent = parent[b];
+    j.child = b;
+    j.axis_P = unitVec(rng);
+    if (b == 0 && o.free_base) {
+      j.type = JointType::Free;  // q carries p_GoBo_G itself
+    } else {
+      j.p_PoJo_P = unitVec(rng) * uniform(rng, 0.02, 0.10);
+      j.type = o.welds && chance(rng, b == 0 ? 0.5 : 0.15) ? JointType::Weld : JointType::Revolute;
+      if (o.springs && j.type == JointType::Revolute) {
+        j.stiffness = uniform(rng, 0, 20);
+        j.damping = uniform(rng, 0, 0.3);
+        j.q_rest = uniform(rng, -0.5, 0.5);
+      }
+    }
+    m.joints.push_back(j);
+  }
+  if (o.sites)
+    for (int s = 0; s < 3; ++s) {
+      ContactSite site;
+      site.name = "s" + std::to_string(s);
+      site.body = std::uniform_int_distribution<int>(0, nb - 1)(rng);
+      site.p_BoS_B = uniformVec(rng, 0.05);
+      site.thickness = 0.015;
+      site.area = 1e-3;
+      site.peak_grf = 500;
+      site.j = 300;
+      site.k = 2;
+      site.l = 50;
+      site.m = 1;
+      site.n = 1;
+      m.sites.push_back(site);
+    }
+  m.finalize();
+  return m;
+}
+
+State randomState(const Model& model, std::mt19937_64& rng) {
+  State s = State::zero(model);
+  for (const Joint& j : model.joints) {
+    if (j.type == JointType::Revolute) {
+      s.q[j.q_index] = uniform(rng, -M_PI, M_PI);
+      s.v[j.v_index] = uniform(rng, -10, 10);
+    } else if (j.type == JointType::Free) {
+      const Eigen::Quaterniond q = unitQuat(rng);
+      s.q.segment<4>(j.q_index) << q.w(), q.x(), q.y(), q.z();
+      s.q.segment<3>(j.q_index + 4) = uniformVec(rng, 0.5);
+      s.v.segment<3>(j.v_index) = uniformVec(rng, 10);
+      s.v.segment<3>(j.v_index + 3) = uniformVec(rng, 2);
+    }
+  }
+  return s;
+}
+
+Loading randomLoading(const Model& model, std::mt19937_64& rng) {
+  Loading l;
+  if (chance(rng, 0.7)) l.gravity_G = Vec3(0, 0, 9.81) + uniformVec(rng, 1.0);
+  else l.gravity_G = unitVec(rng) * uniform(rng, 0, 15);
+  l.tau = Eigen::VectorXd::Zero(model.nv);
+  for (int i = 0; i < model.nv; ++i) l.tau[i] = uniform(rng, -5, 5);
+  const int nforces = std::uniform_int_distribution<int>(0, 4)(rng);
+  for (int k = 0; k < nforces; ++k) {
+    StationForce f;
+    f.body = std::uniform_int_distribution<int>(0, static_cast<int>(model.bodies.size()) - 1)(rng);
+    f.p_BoS_B = uniformVec(rng, 0.1);
+    f.f_G = unitVec(rng) * uniform(rng, 0, 1000);
+    l.station_forces.push_back(f);
+  }
+  l.base_moment_G = uniformVec(rng, 5);
+  l.base_force_G = uniformVec(rng, 50);
+  l.joint_springs = chance(rng, 0.7);
+  const Joint& root = model.joints[model.bodies[0].parent_joint];
+  if (root.type == JointType::Weld && root.parent == kGround && chance(rng, 0.5)) {
+    BaseMotion& b = l.base_motion;
+    b.prescribed = true;
+    b.w_GB_G = uniformVec(rng, 3);
+    b.v_GBo_G = uniformVec(rng, 1);
+    b.b_GB_G = uniformVec(rng, 10);
+    b.a_GBo_G = uniformVec(rng, 10);
+  }
+  return l;
+}
+
+Loading randomTissueLoading(const Model& model, const State& state, std::mt19937_64& rng) {
+  Loading l = randomLoading(model, rng);
+  l.tissue.enabled = true;
+  l.tissue.ground_z = uniform(rng, -0.1, 0.1);
+  const std::vector<Pose> poses = naivePoses(model, state);
+  for (const ContactSite& s : model.sites) {
+    const Pose& P = poses[s.body];
+    const double z = (P.p_GoBo_G + P.R_GB * s.p_BoS_B).z();
+    const double delta = s.thickness * uniform(rng, -0.3, 0.9);
+    l.tissue.offset.push_back(delta - (z - l.tissue.ground_z));
+    l.tissue.offset_rate.push_back(uniform(rng, -0.2, 0.2));
+  }
+  return l;
+}
+
+std::vector<Pose> naivePoses(const Model& model, const State& state) {
+  std::vector<Pose> poses(model.bodies.size());
+  for (std::size_t b = 0; b < model.bodies.size(); ++b) {
+    const Joint& j = model.joints[model.bodies[b].parent_joint];
+    const Pose parent = j.parent == kGround ? Pose{} : poses[j.parent];
+    Pose& P = poses[b];
+    if (j.type == JointType::Free) {
+      const Eigen::Quaterniond q(state.q[j.q_index], state.q[j.q_index + 1], state.q[j.q_index + 2],
+                                 state.q[j.q_index + 3]);
+      P.R_GB = q.normalized().toRotationMatrix();
+      P.p_GoBo_G = state.q.segment<3>(j.q_index + 4);
+      continue;
+    }
+    Mat3 R_PB = Mat3::Identity();
+    if (j.type == JointType::Revolute && !j.degenerate_axis && j.axis_P.norm() > 0)
+      R_PB = Eigen::AngleAxisd(state.q[j.q_index], j.axis_P.normalized()).toRotationMatrix();
+    P.R_GB = parent.R_GB * R_PB;
+    P.p_GoBo_G = parent.p_GoBo_G + parent.R_GB * j.p_PoJo_P;
+  }
+  return poses;
+}
+
+}  // namespace footmbs::test

@@ -1,0 +1,48 @@
+#pragma once
+// Random, valid models, states and loads for cross-checking engines (ABA against
+// CRBA/RNEA, Simbody against our ABA, benchmarks). Every draw comes from the caller's
+// seeded generator, so a failing case is reproduced by its seed.
+#include <cstdint>
+#include <random>
+#include <vector>
+
+#include "generator/model/Model.h"
+#include "targets/common/Loading.h"
+
+namespace footmbs::test {
+
+struct RandomTreeOptions {
+  int bodies = 8;          // 1..any; parents drawn at random among earlier bodies
+  bool free_base = false;  // body 0 on a free joint; else revolute or (with welds) welded to ground
+  bool welds = true;       // some joints welded
+  bool springs = true;     // joint stiffness, damping, rest angles
+  bool sites = true;       // three contact sites with sole-like tissue
+};
+
+// Masses 0.05..2 kg, principal moments obeying the triangle inequality with margin,
+// random principal axes and centre of mass offsets, unit axes, joints 2..10 cm apart.
+// finalize()d.
+Model randomTree(std::uint64_t seed, const RandomTreeOptions& options);
+
+// q in +-pi, v in +-10 rad/s; a free root gets a random unit quaternion, a position in
+// +-0.5 m and linear speeds in +-2 m/s.
+State randomState(const Model& model, std::mt19937_64& rng);
+
+// Gravity of 0..15 m/s^2 in a random direction (mostly near +z), tau in +-5 N m, up to
+// four station forces of up to 1000 N, a base wrench, springs on or off, and a random
+// prescribed base motion half the time when body 0 is welded to ground.
+Loading randomLoading(const Model& model, std::mt19937_64& rng);
+
+// randomLoading() plus sole tissue: every site is pressed 0..0.9 of its thickness into
+// the ground (or lifted up to 0.3 of it, out of contact) through the per-site offsets.
+Loading randomTissueLoading(const Model& model, const State& state, std::mt19937_64& rng);
+
+// Plain kinematics straight from the Model's definition (one Rodrigues rotation per
+// joint), independent of any engine: the reference for engine tests.
+struct Pose {
+  Mat3 R_GB = Mat3::Identity();
+  Vec3 p_GoBo_G = Vec3::Zero();
+};
+std::vector<Pose> naivePoses(const Model& model, const State& state);
+
+}  // namespace footmbs::test
