@@ -5,5 +5,6 @@ add_library(fmbs_loads STATIC
   src/StanceLoads.cpp
   src/LoadsJson.cpp
   src/MotFile.cpp
-  src/MotImport.cpp)
-target_link_libraries(fmbs_loads PUBLIC fmbs_common Eigen3::Eigen)
+  src/MotImport.cpp
+  src/ModelMatch.cpp)
+target_link_libraries(fmbs_loads PUBLIC fmbs_model)
