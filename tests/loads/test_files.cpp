@@ -6,6 +6,7 @@
 #include <map>
 
 #include "generator/common/InputError.h"
+#include "generator/common/Json.h"
 #include "loads/src/Loads.h"
 #include "tests/loads/LoadsTestFiles.h"
 #include "tests/support/Cli.h"
@@ -260,4 +261,35 @@ TEST_CASE("a curve of a million knots is refused quickly with a clear line", "[f
   }
   // The limit itself is accepted.
   CHECK(readLoadsText("limit.json", bigCurve(kMaxKnots)).angle.at("TC").spline.knots().size() == kMaxKnots);
+}
+
+TEST_CASE("schema and reader agree on fields, policies, units and limits", "[file][schema]") {
+  const auto schema = footmbs::parseJsonFile(footmbs::test::sourcePath("schema/loads.schema.json"));
+  CHECK(schema.at("$schema") == "https://json-schema.org/draft/2020-12/schema");
+  const auto keys = [](const footmbs::Json& props) {
+    std::vector<std::string> k;
+    for (const auto& [key, v] : props.items()) k.push_back(key);
+    return k;
+  };
+  // The reader's onlyKeys lists (LoadsJson.cpp), sorted as nlohmann sorts keys.
+  CHECK(keys(schema.at("properties")) == std::vector<std::string>{"$schema", "base", "description", "joints", "name",
+                                                                   "sites", "sources", "stance_duration", "synthetic"});
+  const auto& curve = schema.at("$defs").at("curve");
+  CHECK(keys(curve.at("properties")) ==
+        std::vector<std::string>{"end_condition", "outside", "percent", "source", "unit", "value"});
+  CHECK(curve.at("properties").at("outside").at("enum") == footmbs::Json({"zero", "hold", "error"}));
+  CHECK(curve.at("properties").at("percent").at("maxItems") == kMaxKnots);
+  CHECK(curve.at("properties").at("value").at("maxItems") == kMaxKnots);
+  // Every unit the schema allows for a joint angle is one the reader converts, and back.
+  const auto& angleUnits = schema.at("properties").at("joints").at("additionalProperties").at("properties").at("angle")
+                               .at("properties").at("unit").at("enum");
+  CHECK(angleUnits == footmbs::Json({"rad", "deg"}));
+  for (const auto& u : angleUnits) {
+    std::string text = footmbs::test::mpLoadsText("zero", {0, 100}, {0, 1});
+    text.replace(text.find("\"deg\""), 5, u.dump());
+    CHECK_NOTHROW(readLoadsText("u.json", text));
+  }
+  // The default loads file names this schema.
+  CHECK(footmbs::parseJsonFile(footmbs::test::sourcePath("loads/stance-synthetic.json")).at("$schema") ==
+        "../schema/loads.schema.json");
 }
