@@ -37,18 +37,22 @@ void sizeResult(const AbaModel& model, DynamicsResult& out) {
     out = makeResult(model);
 }
 
-// Pass 1, after kinematics(): rigid-body inertias and bias forces.
-void articulatedInit(const AbaModel& model, AbaData& data) {
+// Pass 1, after kinematics(): rigid-body inertias and bias forces. Returns the bodies'
+// kinetic energy, since I v is at hand.
+double articulatedInit(const AbaModel& model, AbaData& data) {
   Vec3 n, f;
+  double twiceT = 0;
   for (int i = 0; i < model.size(); ++i) {
     BodyScratch& d = data.body[i];
     const RigidInertia& I = model.bodies()[i].I;
     d.IA = I.toInertia();
     I.apply(d.w, d.v, n, f);
+    twiceT += d.w.dot(n) + d.v.dot(f);
     crossForce(d.w, d.v, n, f, d.pn, d.pf);
     d.pn -= d.xn;
     d.pf -= d.xf;
   }
+  return 0.5 * twiceT;
 }
 
 // Pass 2.
@@ -71,17 +75,14 @@ void articulatedInward(const AbaModel& model, AbaData& data) {
     }
     d.Dinv = 1.0 / d.D;  // D = 0 (massless tip, zero axis) gives Inf/NaN on purpose
     if (eb.parent < 0) continue;  // the base absorbs whatever reaches it
-    Inertia Ia = d.IA;
-    const Vec3 Un_D = d.Un * d.Dinv, Uf_D = d.Uf * d.Dinv;
-    Ia.A.noalias() -= Un_D * d.Un.transpose();
-    Ia.H.noalias() -= Un_D * d.Uf.transpose();
-    Ia.M.noalias() -= Uf_D * d.Uf.transpose();
+    // pa = pA + Ia c + U D^-1 u, with Ia c = IA c - U D^-1 (U^T c).
     Vec3 an, af;
-    Ia.apply(d.cw, d.cv, an, af);
-    const Vec3 pan = d.pn + an + Un_D * d.u;
-    const Vec3 paf = d.pf + af + Uf_D * d.u;
+    d.IA.apply(d.cw, d.cv, an, af);
+    const double Uc = (d.Un.dot(d.cw) + d.Uf.dot(d.cv) - d.u) * d.Dinv;
+    const Vec3 pan = d.pn + an - Uc * d.Un;
+    const Vec3 paf = d.pf + af - Uc * d.Uf;
     BodyScratch& p = data.body[eb.parent];
-    addTransformedInertia(d.X, Ia, p.IA);
+    addProjectedInertia(d.X, d.IA, d.Un, d.Uf, d.Dinv, p.IA);
     Vec3 tn, tf;
     d.X.applyTransposeForce(pan, paf, tn, tf);
     p.pn += tn;
@@ -135,10 +136,10 @@ void forwardDynamics(const AbaModel& model, AbaData& data, const State& state, c
   kinematics(model, data, state, &loading.base_motion);
   gatherLoads(model, data, state, loading, true);
   baseAcceleration(data, loading);
-  articulatedInit(model, data);
+  const double T = articulatedInit(model, data);
   articulatedInward(model, data);
   articulatedOutward(model, data, loading.gravity_G, out);
-  out.kinetic_energy = kineticFromKinematics(model, data);
+  out.kinetic_energy = T + baseKinetic(model, data);
   out.potential_energy = potentialFromKinematics(model, data, state, loading);
 }
 

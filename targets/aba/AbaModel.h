@@ -81,6 +81,7 @@ class AbaModel {
 
 // Per-body scratch of all three algorithms.
 struct BodyScratch {
+  double sin_q = 0, cos_q = 1;  // of the joint angle
   Transform X;                  // X_{i <- parent}
   Mat3 R_GE;                    // orientation in G
   Vec3 p_GoEo_G;                // origin in G

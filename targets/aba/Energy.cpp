@@ -3,6 +3,12 @@
 
 namespace footmbs::aba {
 
+double baseKinetic(const AbaModel& model, const AbaData& data) {
+  Vec3 n, f;
+  model.baseInertia().apply(data.base_w, data.base_v, n, f);
+  return 0.5 * (data.base_w.dot(n) + data.base_v.dot(f));
+}
+
 double kineticFromKinematics(const AbaModel& model, const AbaData& data) {
   double T = 0;
   Vec3 n, f;
@@ -11,9 +17,7 @@ double kineticFromKinematics(const AbaModel& model, const AbaData& data) {
     model.bodies()[i].I.apply(d.w, d.v, n, f);
     T += d.w.dot(n) + d.v.dot(f);
   }
-  model.baseInertia().apply(data.base_w, data.base_v, n, f);
-  T += data.base_w.dot(n) + data.base_v.dot(f);
-  return 0.5 * T;
+  return 0.5 * T + baseKinetic(model, data);
 }
 
 double potentialFromKinematics(const AbaModel& model, const AbaData& data, const State& state, const Loading& loading) {

@@ -6,6 +6,7 @@
 #include "targets/aba/Aba.h"
 #include "generator/model/TissueLaw.h"
 #include "targets/aba/Passes.h"
+#include "targets/aba/SinCos.h"
 
 namespace footmbs::aba {
 
@@ -41,6 +42,9 @@ void kinematics(const AbaModel& model, AbaData& data, const State& state, const 
   data.base_v = moving ? base->v_GBo_G : Vec3::Zero();
   const auto& bodies = model.bodies();
   const int n = model.size();
+  // All angles first: independent iterations the CPU overlaps.
+  for (int i = 0; i < n; ++i)
+    if (bodies[i].type == Mobility::Revolute) sinCos(state.q[bodies[i].qi], data.body[i].sin_q, data.body[i].cos_q);
   for (int i = 0; i < n; ++i) {
     const EngineBody& eb = bodies[i];
     BodyScratch& d = data.body[i];
@@ -65,8 +69,7 @@ void kinematics(const AbaModel& model, AbaData& data, const State& state, const 
     if (eb.degenerate) {
       d.X.E = eb.E_J;
     } else {
-      const double q = state.q[eb.qi];
-      const double c = std::cos(q), s = std::sin(q);
+      const double c = d.cos_q, s = d.sin_q;
       // E = Rz(q)^T E_J: the child turns about the joint frame's z.
       d.X.E.row(0) = c * eb.E_J.row(0) + s * eb.E_J.row(1);
       d.X.E.row(1) = c * eb.E_J.row(1) - s * eb.E_J.row(0);

@@ -27,6 +27,7 @@ void stationPoint(const AbaModel& model, const AbaData& data, int engine, const 
 
 // After kinematics(): T (the base's own T counts when the base moves) and V.
 double kineticFromKinematics(const AbaModel& model, const AbaData& data);
+double baseKinetic(const AbaModel& model, const AbaData& data);  // the moving base's own T
 double potentialFromKinematics(const AbaModel& model, const AbaData& data, const State& state, const Loading& loading);
 
 // The free root's rotation R_GB from its (normalized) quaternion.

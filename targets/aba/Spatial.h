@@ -127,20 +127,54 @@ struct RigidInertia {
   }
 };
 
-// X^T I X: an inertia given in C, expressed in P and added to out. Rotation first (into
-// P's axes at Co), then the shift from Co to Po (Featherstone eq. 2.66 in block form):
+// The shift of an inertia (already in P's axes, about Co) to Po, added to out
+// (Featherstone eq. 2.66 in block form, rx the cross-product matrix of r = p_PoCo_P):
 //   M' = M,  H' = H + rx M,  A' = A + rx H^T - H rx - rx M rx.
+// Every rx product is a column (or row) of cross products.
+inline void addShiftedInertia(const Vec3& r, const Mat3& A, const Mat3& H, const Mat3& M, Inertia& out) {
+  Mat3 N, K, S;
+  for (int c = 0; c < 3; ++c) N.col(c) = r.cross(M.col(c));                          // rx M
+  for (int k = 0; k < 3; ++k) K.col(k) = r.cross(H.row(k).transpose());              // rx H^T
+  for (int i = 0; i < 3; ++i) S.row(i) = r.cross(N.row(i).transpose()).transpose();  // -rx M rx
+  out.M += M;
+  out.H += H + N;
+  out.A += A + K + K.transpose() + S;
+}
+
+// X^T I X: an inertia given in C, expressed in P and added to out. Rotation first (into
+// P's axes at Co), then the shift from Co to Po.
 inline void addTransformedInertia(const Transform& X, const Inertia& I, Inertia& out) {
   const Mat3 ET = X.E.transpose();
   const Mat3 A1 = ET * I.A * X.E;
   const Mat3 H1 = ET * I.H * X.E;
   const Mat3 M1 = ET * I.M * X.E;
-  const Mat3 rx = skew(X.r);
-  const Mat3 N = rx * M1;             // rx M
-  const Mat3 K = rx * H1.transpose(); // rx H^T ; -H rx = K^T
-  out.M += M1;
-  out.H += H1 + N;
-  out.A += A1 + K + K.transpose() - N * rx;
+  addShiftedInertia(X.r, A1, H1, M1, out);
+}
+
+// The ABA's inward step for a revolute joint with S = e_z: the projected inertia
+// Ia = IA - U U^T / D, whose row and column 2 (the axis) are zero, transformed by X^T Ia X
+// and added to out. Only Ia's 15 non-zero entries are formed, and the rotation uses
+// rows 0 and 1 of E alone where Ia's zero row allows: E^T A E = sum_ab A_ab e_a e_b^T.
+inline void addProjectedInertia(const Transform& X, const Inertia& IA, const Vec3& Un, const Vec3& Uf, double Dinv,
+                                Inertia& out) {
+  const Vec3 gn = Un * Dinv, gf = Uf * Dinv;
+  const double a00 = IA.A(0, 0) - gn[0] * Un[0], a01 = IA.A(0, 1) - gn[0] * Un[1], a11 = IA.A(1, 1) - gn[1] * Un[1];
+  const Vec3 h0 = IA.H.row(0).transpose() - gn[0] * Uf, h1 = IA.H.row(1).transpose() - gn[1] * Uf;
+  Mat3 Mb = IA.M;
+  Mb.noalias() -= gf * Uf.transpose();
+  const Vec3 e0 = X.E.row(0).transpose(), e1 = X.E.row(1).transpose();
+  const Vec3 u0 = a00 * e0 + a01 * e1, u1 = a01 * e0 + a11 * e1;
+  Mat3 A1;
+  A1.noalias() = e0 * u0.transpose();
+  A1.noalias() += e1 * u1.transpose();
+  Mat3 P;                       // E^T Hb: only Hb's rows 0 and 1 are non-zero
+  P.noalias() = e0 * h0.transpose();
+  P.noalias() += e1 * h1.transpose();
+  Mat3 H1, T, M1;
+  H1.noalias() = P * X.E;
+  T.noalias() = Mb * X.E;
+  M1.noalias() = X.E.transpose() * T;
+  addShiftedInertia(X.r, A1, H1, M1, out);
 }
 
 }  // namespace footmbs::aba

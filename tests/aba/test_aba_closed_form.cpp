@@ -3,8 +3,11 @@
 #include <Eigen/Geometry>
 #include <catch2/catch.hpp>
 #include <cmath>
+#include <limits>
+#include <random>
 
 #include "targets/aba/Aba.h"
+#include "targets/aba/SinCos.h"
 
 using namespace footmbs;
 
@@ -157,4 +160,20 @@ TEST_CASE("planar double pendulum: Lagrange's equations", "[aba][closed-form]") 
                      0.5 * m2 * (L1 * L1 * w1 * w1 + l2 * l2 * w2 * w2 + 2 * L1 * l2 * w1 * w2 * cd);
     CHECK(closeRel(aba::kineticEnergy(am, ad, s), T, 1e-12));
   }
+}
+
+TEST_CASE("the engine's sinCos agrees with libm to 2 ulp", "[aba][closed-form]") {
+  std::mt19937_64 rng(3);
+  std::uniform_real_distribution<double> U(-1, 1);
+  double worst = 0;
+  for (int k = 0; k < 200000; ++k) {
+    const double x = k % 2 ? 40 * U(rng) : 1e-3 * U(rng) * (k % 7);
+    double s, c;
+    aba::sinCos(x, s, c);
+    worst = std::max({worst, std::abs(s - std::sin(x)), std::abs(c - std::cos(x))});
+  }
+  CHECK(worst <= 2 * std::numeric_limits<double>::epsilon());
+  double s, c;
+  aba::sinCos(std::numeric_limits<double>::quiet_NaN(), s, c);
+  CHECK((std::isnan(s) && std::isnan(c)));
 }
