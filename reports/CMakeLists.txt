@@ -4,6 +4,7 @@ add_library(fmbs_reports STATIC
   NumberFormat.cpp
   MarkdownTable.cpp
   ModelTables.cpp
+  Published.cpp
   Gnuplot.cpp
   Plot.cpp
   Figures.cpp

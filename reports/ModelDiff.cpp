@@ -29,25 +29,32 @@ const Fmt kUnit{1, kDirectionDecimals};
 std::string show(double si, const Fmt& f) { return f.decimals < 0 ? general(si * f.scale) : fixed(si * f.scale, f.decimals); }
 
 // A difference that would print as zero at the table's precision is shown with 6
-// significant digits instead: the row exists because the values differ.
-std::string showDelta(double si, const Fmt& f) {
-  const double v = si * f.scale;
-  if (f.decimals < 0 || std::abs(v) < 0.5 * std::pow(10.0, -f.decimals)) {
-    const std::string g = general(v);
-    return g[0] == '-' ? g : "+" + g;
-  }
-  return signedFixed(v, f.decimals);
+// significant digits instead: the row exists because the values differ. For vectors
+// the choice is made once for all components, so that unchanged components print as
+// "+0.00" beside a changed one, not as round-off digits.
+bool belowPrecision(double si, const Fmt& f) { return f.decimals < 0 || std::abs(si * f.scale) < 0.5 * std::pow(10.0, -f.decimals); }
+
+std::string showDelta(double si, const Fmt& f, bool significant) {
+  if (!significant) return signedFixed(si * f.scale, f.decimals);
+  const std::string g = general(si * f.scale);
+  return g[0] == '-' ? g : "+" + g;
 }
+std::string showDelta(double si, const Fmt& f) { return showDelta(si, f, belowPrecision(si, f)); }
 
 std::string showVec(const Vec3& si, const Fmt& f) {
   return "(" + show(si.x(), f) + ", " + show(si.y(), f) + ", " + show(si.z(), f) + ")";
 }
+bool allBelowPrecision(const Vec3& si, const Fmt& f) {
+  return belowPrecision(si.x(), f) && belowPrecision(si.y(), f) && belowPrecision(si.z(), f);
+}
 std::string showDeltaVec(const Vec3& si, const Fmt& f) {
-  return "(" + showDelta(si.x(), f) + ", " + showDelta(si.y(), f) + ", " + showDelta(si.z(), f) + ")";
+  const bool sig = allBelowPrecision(si, f);
+  return "(" + showDelta(si.x(), f, sig) + ", " + showDelta(si.y(), f, sig) + ", " + showDelta(si.z(), f, sig) + ")";
 }
 std::string showTriple(const Vec3& si, const Fmt& f, bool delta) {
+  const bool sig = allBelowPrecision(si, f);
   std::string s;
-  for (int i = 0; i < 3; ++i) s += (i ? " / " : "") + (delta ? showDelta(si[i], f) : show(si[i], f));
+  for (int i = 0; i < 3; ++i) s += (i ? " / " : "") + (delta ? showDelta(si[i], f, sig) : show(si[i], f));
   return s;
 }
 

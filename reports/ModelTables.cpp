@@ -170,7 +170,8 @@ std::string modelSection(const Model& model, const PublishedValues* published) {
   std::string s = "### Bodies\n\nMasses, centres of mass (in each body's frame B) and principal moments of inertia "
                   "about the centre of mass, ascending.";
   if (published)
-    s += " Published values: " + escapeText(published->source) + "; Δ is ours minus published.";
+    s += " Published values: " + escapeText(published->source) +
+         " (published x/y/z inertias sorted ascending); Δ is ours minus published.";
   s += "\n\n" + bodyTable(model, published);
   s += "\n### Parts\n\n" + partTable(model);
   s += "\n### Joints\n\nAxes are unit vectors in the parent frame P; at q = 0 every frame is parallel to G.\n\n" +

@@ -30,7 +30,7 @@ add_executable(test_aba_alloc aba/test_aba_alloc.cpp)
 target_link_libraries(test_aba_alloc PRIVATE fmbs_aba fmbs_test_support fmbs_generator)
 add_test(NAME test_aba_alloc COMMAND test_aba_alloc WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
 
-footmbs_test(test_reports SOURCES reports/test_tables.cpp reports/test_plots.cpp reports/test_drawing.cpp LIBS fmbs_reports)
+footmbs_test(test_reports SOURCES reports/test_tables.cpp reports/test_plots.cpp reports/test_drawing.cpp reports/test_diff.cpp reports/test_default_model.cpp LIBS fmbs_reports)
 
 footmbs_test(test_engines SOURCES engines/test_simbody_closed_form.cpp LIBS fmbs_simbody)
 footmbs_test(test_loads SOURCES loads/test_spline.cpp loads/test_curves.cpp loads/test_files.cpp loads/test_mot.cpp loads/test_cli.cpp
