@@ -52,7 +52,7 @@ std::string axisCell(const Joint& j) {
 std::string estimatesCell(const Joint& j) {
   if (j.estimates.empty()) return kNone;
   std::string s;
-  for (const AxisEstimate& e : j.estimates) s += (s.empty() ? "" : "; ") + escapeText(e.source) + ": " + direction(e.direction_G);
+  for (const AxisEstimate& e : j.estimates) s += (s.empty() ? "" : "; ") + direction(e.direction_G);
   return s;
 }
 
@@ -132,7 +132,7 @@ std::string jointTable(const Model& model) {
   const std::vector<Vec3> p_GoBo_G = model.bodyOriginsAtZero();
   MarkdownTable t;
   t.column("joint").column("type").column("parent → child").column("axis in P", Align::Right);
-  t.column("estimates (source: direction in G)").column("angle between estimates (°)", Align::Right);
+  t.column("estimates (direction in G)").column("angle between estimates (°)", Align::Right);
   t.column("joint point in P (mm)", Align::Right).column("joint point in G at q = 0 (mm)", Align::Right);
   t.column("stiffness (N·m/rad)", Align::Right).column("damping (N·m·s/rad)", Align::Right);
   for (const Joint& j : model.joints) {
@@ -142,6 +142,22 @@ std::string jointTable(const Model& model) {
            mm(j.p_PoJo_P), mm(p_GoBo_G[j.child]), revolute ? general(j.stiffness) : kNone,
            revolute ? general(j.damping) : kNone});
   }
+  return t.str();
+}
+
+std::string estimateTable(const Model& model) {
+  MarkdownTable t;
+  t.column("joint").column("estimate", Align::Right).column("direction in G", Align::Right);
+  t.column("angle to the joint's axis (°)", Align::Right).column("source");
+  for (const Joint& j : model.joints)
+    for (std::size_t e = 0; e < j.estimates.size(); ++e) {
+      const Vec3& u = j.estimates[e].direction_G;
+      // At q = 0 the parent frame is parallel to G, so axis_P and direction_G compare.
+      const bool hasAxis = !j.degenerate_axis && j.axis_P.norm() > 0;
+      t.row({escapeText(j.name), std::to_string(e + 1), direction(u),
+             hasAxis ? degrees(std::atan2(u.cross(j.axis_P).norm(), u.dot(j.axis_P))) : kNone,
+             escapeText(j.estimates[e].source)});
+    }
   return t.str();
 }
 
@@ -176,6 +192,8 @@ std::string modelSection(const Model& model, const PublishedValues* published) {
   s += "\n### Parts\n\n" + partTable(model);
   s += "\n### Joints\n\nAxes are unit vectors in the parent frame P; at q = 0 every frame is parallel to G.\n\n" +
        jointTable(model);
+  s += "\n### Axis estimates\n\nThe directions each averaged axis was made from, and their sources.\n\n" +
+       estimateTable(model);
   s += "\n### Contact sites\n\n" + siteTable(model);
   s += "\n### Sources of the numbers\n\n" + sourceTable(model);
   return s;

@@ -39,10 +39,14 @@ std::string bodyTable(const Model& model, const PublishedValues* published = nul
 // One row per part: body, part, kind, mass, size, centre in B.
 std::string partTable(const Model& model);
 
-// One row per joint: type, parent → child, axis in P, estimates (source: direction in
-// G), largest angle between estimates, joint point in P and in G at q = 0, stiffness,
-// damping.
+// One row per joint: type, parent → child, axis in P, estimates (directions in G;
+// sources in estimateTable), largest angle between estimates, joint point in P and in
+// G at q = 0, stiffness, damping.
 std::string jointTable(const Model& model);
+
+// One row per axis estimate: joint, number, direction in G, angle to the joint's axis,
+// source.
+std::string estimateTable(const Model& model);
 
 // One row per contact site: body, bone point in B and in G at q = 0, tissue thickness,
 // area, peak GRF.

@@ -58,15 +58,18 @@ TEST_CASE("default model: the model report renders, links only existing well-for
     CHECK(xmlWellFormed(dir + "/" + src));
   }
   const auto tables = htmlTables(html);
-  REQUIRE(tables.size() == 5);  // bodies, parts, joints, sites, sources
+  REQUIRE(tables.size() == 6);  // bodies, parts, joints, estimates, sites, sources
   std::size_t parts = 0;
   for (const Body& b : m.bodies) parts += b.parts.size();
   CHECK(tables[0].rows.size() == m.bodies.size());
   CHECK(tables[0].header.size() == 10);
   CHECK(tables[1].rows.size() == parts);
   CHECK(tables[2].rows.size() == m.joints.size());
-  CHECK(tables[3].rows.size() == m.sites.size());
-  for (const auto* t : {&tables[0], &tables[1], &tables[2], &tables[3], &tables[4]})
+  std::size_t estimates = 0;
+  for (const Joint& j : m.joints) estimates += j.estimates.size();
+  CHECK(tables[3].rows.size() == estimates);
+  CHECK(tables[4].rows.size() == m.sites.size());
+  for (const auto* t : {&tables[0], &tables[1], &tables[2], &tables[3], &tables[4], &tables[5]})
     for (const auto& r : t->rows) CHECK(r.size() == t->header.size());
 
   // Masses parsed back equal the model's; Δ is ours minus the published value.

@@ -102,11 +102,14 @@ TEST_CASE("joint table: axes, the angle between estimates and joint points") {
   REQUIRE(t.rows.size() == m.joints.size());
   REQUIRE(t.header.size() == 10);
   const int cAngle = columnIndex(t, "angle between estimates (°)"), cG = columnIndex(t, "joint point in G at q = 0 (mm)"),
-            cAxis = columnIndex(t, "axis in P"), cEst = columnIndex(t, "estimates (source: direction in G)"),
+            cAxis = columnIndex(t, "axis in P"), cEst = columnIndex(t, "estimates (direction in G)"),
             cP = columnIndex(t, "joint point in P (mm)");
   REQUIRE(std::min({cAngle, cG, cAxis, cEst, cP}) >= 0);
   CHECK(std::stod(t.rows[0][cAngle]) == Approx(2 * kTcHalfAngleDeg).margin(0.005));
-  CHECK(t.rows[0][cEst].find("malleoli: (") == 0);
+  const auto est = numbersIn(t.rows[0][cEst]);
+  REQUIRE(est.size() == 6);
+  CHECK(est[0] == Approx(std::sin(kTcHalfAngleDeg * M_PI / 180)).margin(0.00005));
+  CHECK(est[3] == Approx(-std::sin(kTcHalfAngleDeg * M_PI / 180)).margin(0.00005));
   CHECK(t.rows[1][cAngle] == "—");
   CHECK(t.rows[3][cAxis] == "zero (degenerate)");
   CHECK(t.rows[0][2] == "ground → talus");
@@ -119,6 +122,16 @@ TEST_CASE("joint table: axes, the angle between estimates and joint points") {
   REQUIRE(axis.size() == 3);
   const Vec3 u = Vec3(1, 0.5, -0.8).normalized();
   for (int k = 0; k < 3; ++k) CHECK(axis[k] == Approx(u[k]).margin(0.00005));
+}
+
+TEST_CASE("estimate table: each estimate's source and its angle to the averaged axis") {
+  const auto tables = htmlTables(renderGfm(estimateTable(sampleModel()), "estimates"));
+  REQUIRE(tables.size() == 1);
+  REQUIRE(tables[0].rows.size() == 2);
+  CHECK(tables[0].rows[0][4] == "malleoli");
+  CHECK(tables[0].rows[1][4] == "Scott & Winter figure");
+  // TC's axis (z) bisects its two estimates, 7° either side.
+  for (const auto& r : tables[0].rows) CHECK(std::stod(r[3]) == Approx(kTcHalfAngleDeg).margin(0.005));
 }
 
 TEST_CASE("largest estimate angle is accurate for nearly equal directions") {
