@@ -2,8 +2,10 @@ add_executable(footmbs
   main.cpp
   compile_command.cpp
   loads_command.cpp
-  diff_command.cpp)
+  diff_command.cpp
+  dynamics_command.cpp)
 target_link_libraries(footmbs PRIVATE fmbs_model CLI11::CLI11)
 target_link_libraries(footmbs PRIVATE fmbs_generator)
 target_link_libraries(footmbs PRIVATE fmbs_reports)
 target_link_libraries(footmbs PRIVATE fmbs_loads)
+target_link_libraries(footmbs PRIVATE fmbs_aba fmbs_simbody)

@@ -19,5 +19,6 @@ int guarded(const std::function<int()>& body);
 void addCompileCommand(CLI::App& app, int& status);
 void addLoadsCommand(CLI::App& app, int& status);
 void addDiffCommand(CLI::App& app, int& status);
+void addDynamicsCommand(CLI::App& app, int& status);
 
 }  // namespace footmbs::cli

@@ -29,6 +29,7 @@ int main(int argc, char** argv) {
   footmbs::cli::addCompileCommand(app, status);
   footmbs::cli::addLoadsCommand(app, status);
   footmbs::cli::addDiffCommand(app, status);
+  footmbs::cli::addDynamicsCommand(app, status);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

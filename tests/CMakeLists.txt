@@ -32,6 +32,8 @@ add_test(NAME test_aba_alloc COMMAND test_aba_alloc WORKING_DIRECTORY ${CMAKE_SO
 
 footmbs_test(test_reports SOURCES reports/test_tables.cpp reports/test_plots.cpp reports/test_drawing.cpp reports/test_diff.cpp reports/test_default_model.cpp LIBS fmbs_reports)
 
-footmbs_test(test_engines SOURCES engines/test_simbody_closed_form.cpp LIBS fmbs_simbody)
+footmbs_test(test_engines SOURCES engines/test_simbody_closed_form.cpp engines/test_cross_engine.cpp
+  engines/test_dynamics_command.cpp
+  LIBS fmbs_simbody fmbs_aba fmbs_test_support fmbs_generator)
 footmbs_test(test_loads SOURCES loads/test_spline.cpp loads/test_curves.cpp loads/test_files.cpp loads/test_mot.cpp loads/test_cli.cpp
   loads/test_model_match.cpp LIBS fmbs_loads fmbs_generator)

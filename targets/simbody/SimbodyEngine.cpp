@@ -136,9 +136,9 @@ void SimbodyEngine::forward(const State& state, const Loading& loading, Dynamics
   impl_->apply(sys, state, loading);
   sys.system.realize(sys.state, SimTK::Stage::Acceleration);
   out.qddot = impl_->modelSpeeds(sys, sys.state.getUDot());
-  out.kinetic_energy = sys.system.calcKineticEnergy(sys.state);
   out.potential_energy = sys.system.calcPotentialEnergy(sys.state);
   out.hinge_inertia = impl_->hingeInertias(sys);
+  out.kinetic_energy = sys.system.calcKineticEnergy(sys.state);
   sys.loads->setLoading(nullptr);
 }
 
@@ -163,6 +163,11 @@ Eigen::VectorXd SimbodyEngine::inverseDynamics(const State& state, const Eigen::
       udot[u0 + k] = loading.base_motion.b_GB_G[k];
       udot[u0 + 3 + k] = loading.base_motion.a_GBo_G[k];
     }
+  }
+  // Simbody's residual operator indexes past an empty u vector (a fully welded model).
+  if (s.getNU() == 0) {
+    sys.loads->setLoading(nullptr);
+    return Eigen::VectorXd(0);
   }
   SimTK::Vector residual;
   sys.matter.calcResidualForceIgnoringConstraints(s, sys.system.getMobilityForces(s, SimTK::Stage::Dynamics),

@@ -19,7 +19,8 @@
 //   Simbody system is built on first use in which that root is a Free mobilizer from
 //   its joint frame, set to the prescribed velocity and locked at acceleration level to
 //   the prescribed acceleration. Its 6 speeds are Simbody's only; results list the
-//   model's speeds.
+//   model's speeds; the kinetic energy is the total one in G, base motion included.
+//   Other joints on ground ride on that base, as on a moving ground.
 #include <Eigen/Core>
 #include <memory>
 #include <stdexcept>

@@ -44,23 +44,20 @@ SimTK::Rotation axisFrame(const Joint& jt) {
   return SimTK::Rotation(SimTK::UnitVec3(toSimTK(a)), SimTK::ZAxis);
 }
 
-int soleWeldRoot(const Model& m) {
-  int root = -1, roots = 0;
-  for (std::size_t j = 0; j < m.joints.size(); ++j)
-    if (m.joints[j].parent == kGround) {
-      ++roots;
-      root = static_cast<int>(j);
-    }
-  if (roots != 1 || m.joints[root].type != JointType::Weld)
-    throw std::invalid_argument("prescribed base motion needs exactly one root joint, a weld (model " + m.name + ")");
-  return root;
+// The base a prescribed motion drives is body 0 welded to ground (the leg).
+void requireWeldedBase(const Model& m) {
+  if (m.bodies.empty() || m.joints[m.bodies[0].parent_joint].type != JointType::Weld ||
+      m.joints[m.bodies[0].parent_joint].parent != kGround)
+    throw std::invalid_argument("prescribed base motion needs body 0 welded to ground (model " + m.name + ")");
 }
 
 }  // namespace
 
 std::unique_ptr<SimbodySystem> buildSimbodySystem(const Model& m, bool prescribedBase) {
   auto sys = std::make_unique<SimbodySystem>();
-  const int baseJoint = prescribedBase ? soleWeldRoot(m) : -1;
+  if (prescribedBase) requireWeldedBase(m);
+  const int baseJoint = prescribedBase ? m.bodies[0].parent_joint : -1;
+  const Vec3 p_GoBase_G = prescribedBase ? m.joints[baseJoint].p_PoJo_P : Vec3::Zero();
   sys->gravity = SimTK::Force::Gravity(sys->forces, sys->matter, SimTK::UnitVec3(0, 0, 1), 0.0);
 
   const std::size_t nb = m.bodies.size();
@@ -71,9 +68,14 @@ std::unique_ptr<SimbodySystem> buildSimbodySystem(const Model& m, bool prescribe
     const Body& body = m.bodies[b];
     const int ji = body.parent_joint;
     const Joint& jt = m.joints[ji];
-    SimTK::MobilizedBody& parent = jt.parent == kGround ? sys->matter.updGround() : sys->bodies[jt.parent];
+    // With a moving base everything else on ground rides on it too, like on a moving
+    // ground: its joint point is then measured from the base origin.
+    const bool onMovingBase = prescribedBase && jt.parent == kGround && ji != baseJoint;
+    SimTK::MobilizedBody& parent = onMovingBase             ? sys->bodies[0]
+                                   : jt.parent == kGround ? sys->matter.updGround()
+                                                          : sys->bodies[jt.parent];
     const SimTK::Body::Rigid rigid(massAboutOrigin(body));
-    const SimTK::Vec3 p_PoJo_P = toSimTK(jt.p_PoJo_P);
+    const SimTK::Vec3 p_PoJo_P = toSimTK(onMovingBase ? Vec3(jt.p_PoJo_P - p_GoBase_G) : jt.p_PoJo_P);
     if (ji == baseJoint) {
       sys->bodies[b] = SimTK::MobilizedBody::Free(parent, SimTK::Transform(p_PoJo_P), rigid, SimTK::Transform());
       sys->prescribedBase = sys->bodies[b];
@@ -97,7 +99,7 @@ std::unique_ptr<SimbodySystem> buildSimbodySystem(const Model& m, bool prescribe
         break;
       case JointType::Free:
         // q's translation is p_GoBo_G itself (Loading.h), so F sits at the ground origin.
-        if (jt.parent != kGround)
+        if (jt.parent != kGround || onMovingBase)
           throw SimbodyBuildError(jt.name, body.name, "joint " + jt.name + ": a free joint must hang from ground");
         sys->bodies[b] = SimTK::MobilizedBody::Free(parent, SimTK::Transform(), rigid, SimTK::Transform());
         break;

@@ -33,8 +33,8 @@ struct SimbodySystem {
 };
 
 // Throws SimbodyBuildError for a degenerate axis or an invalid inertia, and
-// std::invalid_argument when prescribedBase is asked of a model without exactly one
-// root joint that is a weld.
+// std::invalid_argument when prescribedBase is asked of a model whose body 0 is not
+// welded to ground.
 std::unique_ptr<SimbodySystem> buildSimbodySystem(const Model& model, bool prescribedBase);
 
 }  // namespace footmbs::sim

@@ -329,6 +329,8 @@ TEST_CASE("prescribed base motion moves the welded root") {
     L.base_motion.v_GBo_G = Vec3(1.0, -2.0, 0.5);
     eng.forward(s, L, r);
     CHECK_NEAR(r.kinetic_energy, 0.5 * (2.0 + m) * L.base_motion.v_GBo_G.squaredNorm(), 1e-12);
+    // A base translating at constant velocity is an inertial frame: no effect on qddot.
+    CHECK_NEAR(r.qddot[0], -m * g * l * std::sin(q + phi) / I_O, 1e-12);
     L.base_motion.prescribed = false;
     eng.forward(s, L, r);
     CHECK(r.kinetic_energy == 0.0);

@@ -1,0 +1,179 @@
+// `footmbs dynamics MODEL.json --state STATE.json [--engine aba|crba|simbody|all]`: one
+// forward-dynamics call per engine on the user's own state and loads, printed as
+//   {"engines": {"aba": {"qddot": {...}, "kinetic_energy": ..., "potential_energy": ...,
+//                        "hinge_inertia": {...}}, "crba": {...}, "simbody": {...}}}
+// on one line. qddot is keyed by joint name (a free joint: an array of 6, [dw/dt, dv/dt]
+// in G); hinge_inertia lists the revolute joints (CRBA has no D, so no key). A
+// non-finite value is printed as null (NaN is not JSON) with a warning line on stderr
+// naming the engine and joint, and the exit status is 1. An engine that cannot take the
+// model at all (e.g. Simbody and a zero axis) is printed as null, warned about, exit 1.
+#include <cmath>
+#include <iostream>
+#include <sstream>
+
+#include "cli/Commands.h"
+#include "generator/common/FileIO.h"
+#include "generator/compile/Compiler.h"
+#include "generator/model/ModelJson.h"
+#include "targets/aba/Aba.h"
+#include "targets/common/StateFile.h"
+#include "targets/simbody/SimbodyEngine.h"
+
+namespace footmbs::cli {
+
+namespace {
+
+using Ordered = nlohmann::ordered_json;
+
+// A compiled model is taken as it is; an anatomy file is compiled first.
+Model readModelOrAnatomy(const std::string& path) {
+  const std::string bytes = readInputFile(path);
+  const Json doc = parseJsonText(path, bytes);
+  return isModelDocument(doc) ? modelFromJson(path, doc) : compileAnatomy(path, doc, {}, bytes);
+}
+
+// Collects what an engine returned; non-finite numbers become null and are listed.
+class EngineOutput {
+public:
+  explicit EngineOutput(std::string engine) : engine_(std::move(engine)) {}
+
+  Ordered value(double x, const std::string& where) {
+    if (std::isfinite(x)) return x;
+    bad_.push_back(where + " = " + (std::isnan(x) ? "nan" : (x > 0 ? "inf" : "-inf")));
+    return nullptr;
+  }
+
+  Ordered result(const Model& m, const DynamicsResult& r, bool withHinge) {
+    Ordered out = Ordered::object();
+    Ordered qdd = Ordered::object();
+    for (const Joint& j : m.joints) {
+      if (j.nv() == 1) qdd[j.name] = value(r.qddot[j.v_index], "qddot " + j.name);
+      if (j.nv() > 1) {
+        Ordered a = Ordered::array();
+        for (int k = 0; k < j.nv(); ++k)
+          a.push_back(value(r.qddot[j.v_index + k], "qddot " + j.name + "[" + std::to_string(k) + "]"));
+        qdd[j.name] = a;
+      }
+    }
+    out["qddot"] = qdd;
+    out["kinetic_energy"] = value(r.kinetic_energy, "kinetic_energy");
+    out["potential_energy"] = value(r.potential_energy, "potential_energy");
+    if (withHinge) {
+      Ordered D = Ordered::object();
+      for (std::size_t j = 0; j < m.joints.size(); ++j)
+        if (m.joints[j].type == JointType::Revolute)
+          D[m.joints[j].name] = value(r.hinge_inertia[static_cast<Eigen::Index>(j)], "hinge_inertia " + m.joints[j].name);
+      out["hinge_inertia"] = D;
+    }
+    return out;
+  }
+
+  void unavailable(const std::string& why) { bad_.push_back("cannot run: " + why); }
+
+  // One warning line for this engine, if anything was wrong; true if so.
+  bool warn() const {
+    if (bad_.empty()) return false;
+    std::string line = "footmbs: warning: " + engine_ + ": ";
+    for (std::size_t i = 0; i < bad_.size(); ++i) line += (i ? "; " : "") + bad_[i];
+    std::cerr << line << " (printed as null)\n";
+    return true;
+  }
+
+private:
+  std::string engine_;
+  std::vector<std::string> bad_;
+};
+
+// The documented one-line layout: ", " between items and ": " after keys.
+void printOneLine(std::ostream& os, const Ordered& j) {
+  if (j.is_object()) {
+    os << "{";
+    bool first = true;
+    for (auto it = j.begin(); it != j.end(); ++it) {
+      os << (first ? "" : ", ") << Ordered(it.key()).dump() << ": ";
+      printOneLine(os, it.value());
+      first = false;
+    }
+    os << "}";
+  } else if (j.is_array()) {
+    os << "[";
+    for (std::size_t i = 0; i < j.size(); ++i) {
+      os << (i ? ", " : "");
+      printOneLine(os, j[i]);
+    }
+    os << "]";
+  } else {
+    os << j.dump();
+  }
+}
+
+int runDynamics(const std::string& modelPath, const std::string& statePath, const std::string& engine) {
+  const Model model = readModelOrAnatomy(modelPath);
+  const StateInput in = readStateFile(statePath, model);
+  // All input is valid from here on; whatever goes wrong below is a finding.
+  Ordered engines = Ordered::object();
+  bool trouble = false;
+  const bool all = engine == "all";
+  if (all || engine == "aba" || engine == "crba") {
+    std::unique_ptr<aba::AbaModel> am;
+    std::string why;
+    try {
+      am = std::make_unique<aba::AbaModel>(model);
+    } catch (const std::invalid_argument& e) {
+      why = e.what();
+    }
+    for (const char* name : {"aba", "crba"}) {
+      if (!all && engine != name) continue;
+      EngineOutput out(name);
+      if (!am) {
+        out.unavailable(why);
+        engines[name] = nullptr;
+      } else {
+        aba::AbaData ad(*am);
+        DynamicsResult r = aba::makeResult(*am);
+        if (std::string(name) == "aba") aba::forwardDynamics(*am, ad, in.state, in.loading, r);
+        else aba::crbaForwardDynamics(*am, ad, in.state, in.loading, r);
+        engines[name] = out.result(model, r, std::string(name) == "aba");
+      }
+      trouble |= out.warn();
+    }
+  }
+  if (all || engine == "simbody") {
+    EngineOutput out("simbody");
+    try {
+      sim::SimbodyEngine se(model);
+      DynamicsResult r;
+      se.forward(in.state, in.loading, r);
+      engines["simbody"] = out.result(model, r, true);
+    } catch (const sim::SimbodyBuildError& e) {
+      out.unavailable(e.what());
+      engines["simbody"] = nullptr;
+    }
+    trouble |= out.warn();
+  }
+  Ordered doc = Ordered::object();
+  doc["engines"] = engines;
+  std::ostringstream os;
+  printOneLine(os, doc);
+  std::cout << os.str() << "\n";
+  return trouble ? 1 : 0;
+}
+
+}  // namespace
+
+void addDynamicsCommand(CLI::App& app, int& status) {
+  auto* cmd = app.add_subcommand("dynamics", "forward dynamics of one state and load (STATE.json) in each engine, as JSON "
+                                             "(exit 1 if a result is not finite)");
+  static std::string model, state, engine = "all";
+  cmd->add_option("MODEL", model, "compiled model (or anatomy) JSON")->required();
+  cmd->add_option("--state", state,
+                  "STATE.json, SI, by joint name: q, qdot, tau, gravity, station_forces "
+                  "(a free joint takes 7 numbers in q, 6 in qdot and tau)")
+      ->required();
+  cmd->add_option("--engine", engine, "aba, crba, simbody or all")
+      ->check(CLI::IsMember({"aba", "crba", "simbody", "all"}))
+      ->capture_default_str();
+  cmd->callback([&status] { status = guarded([] { return runDynamics(model, state, engine); }); });
+}
+
+}  // namespace footmbs::cli
