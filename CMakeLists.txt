@@ -19,7 +19,8 @@ if(FOOTMBS_SANITIZE)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
-add_compile_options(-Wall -Wextra -Wno-unused-parameter)
+# Aggregates of findings are initialised partially on purpose (the rest default).
+add_compile_options(-Wall -Wextra -Wno-unused-parameter -Wno-missing-field-initializers)
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(nlohmann_json 3.10 REQUIRED)

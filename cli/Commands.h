@@ -18,7 +18,11 @@ int guarded(const std::function<int()>& body);
 
 void addCompileCommand(CLI::App& app, int& status);
 void addLoadsCommand(CLI::App& app, int& status);
+void addLoadsBalance(CLI::App& loadsGroup, int& status);
 void addDiffCommand(CLI::App& app, int& status);
+void addLintCommand(CLI::App& app, int& status);
+void addVerifyCommand(CLI::App& app, int& status);
+void addReportCommand(CLI::App& app, int& status);
 void addDynamicsCommand(CLI::App& app, int& status);
 
 }  // namespace footmbs::cli

@@ -76,6 +76,7 @@ void addLoadsCommand(CLI::App& app, int& status) {
   group->require_subcommand(1);
   addImportMot(*group, status);
   addCheck(*group, status);
+  addLoadsBalance(*group, status);
 }
 
 }  // namespace footmbs::cli

@@ -29,6 +29,9 @@ int main(int argc, char** argv) {
   footmbs::cli::addCompileCommand(app, status);
   footmbs::cli::addLoadsCommand(app, status);
   footmbs::cli::addDiffCommand(app, status);
+  footmbs::cli::addLintCommand(app, status);
+  footmbs::cli::addVerifyCommand(app, status);
+  footmbs::cli::addReportCommand(app, status);
   footmbs::cli::addDynamicsCommand(app, status);
   try {
     app.parse(argc, argv);

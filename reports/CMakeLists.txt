@@ -11,3 +11,7 @@ add_library(fmbs_reports STATIC
   ModelDrawing.cpp
   ModelDiff.cpp)
 target_link_libraries(fmbs_reports PUBLIC fmbs_model)
+
+# The verification report assembled from results.json (uses the blocks above).
+add_library(fmbs_report_verify STATIC VerifyReport.cpp)
+target_link_libraries(fmbs_report_verify PUBLIC fmbs_reports)

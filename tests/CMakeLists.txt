@@ -37,3 +37,7 @@ footmbs_test(test_engines SOURCES engines/test_simbody_closed_form.cpp engines/t
   LIBS fmbs_simbody fmbs_aba fmbs_test_support fmbs_generator)
 footmbs_test(test_loads SOURCES loads/test_spline.cpp loads/test_curves.cpp loads/test_files.cpp loads/test_mot.cpp loads/test_cli.cpp
   loads/test_model_match.cpp LIBS fmbs_loads fmbs_generator)
+
+footmbs_test(test_verify SOURCES verify/test_verify_default.cpp verify/test_verify_thesis.cpp verify/test_verify_corpus.cpp
+  verify/test_verify_report.cpp
+  LIBS fmbs_common)

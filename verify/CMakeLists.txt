@@ -1,1 +1,15 @@
-# verify: filled in by its issue
+# The verifier: static checks, cross-engine load cases, energy, fault isolation.
+add_library(fmbs_verify STATIC
+  Settings.cpp
+  Finding.cpp
+  Lint.cpp
+  EngineSet.cpp
+  Comparison.cpp
+  StanceCases.cpp
+  RandomStates.cpp
+  Energy.cpp
+  Isolation.cpp
+  Verify.cpp
+  Baseline.cpp
+  Balance.cpp)
+target_link_libraries(fmbs_verify PUBLIC fmbs_aba fmbs_simbody fmbs_loads fmbs_model)

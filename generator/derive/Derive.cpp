@@ -148,6 +148,9 @@ public:
       merge(d.geometry_from, f.from);
       merge(d.geometry_from, t.from);
       merge(d.geometry_from, {ps.outer_radius.ptr, ps.inner_radius.ptr, ps.length.ptr});
+    } else if (ps.kind == "point_mass" && ps.inertia) {
+      d.part.I_Pcm_P = *ps.inertia * unitFactor(Dim::Inertia, ps.inertia_unit);
+      merge(d.geometry_from, one(ps.inertia_ptr));
     }
     return d;
   }

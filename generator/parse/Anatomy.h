@@ -105,6 +105,10 @@ struct PartSpec {
   PointRef axis_from, axis_to;              // cylinder axis direction
   std::vector<NameRef> mass_shares;         // mass from block shares ...
   std::optional<Quantity> mass;             // ... or given directly
+  // point_mass only: a measured inertia about the part's position, axes of G, in the
+  // declared unit (e.g. from a scan or a published segment table).
+  std::optional<Mat3> inertia;
+  std::string inertia_unit, inertia_ptr, inertia_source;
 };
 
 struct SegmentSpec {

@@ -261,8 +261,24 @@ public:
       p.axis_to = point(ax.at("to"));
       p.centre = point(c.at("centre"));
     } else if (p.kind == "point_mass") {
-      c.onlyKeys({"name", "kind", "position", "mass_shares", "mass", "note"});
+      c.onlyKeys({"name", "kind", "position", "mass_shares", "mass", "inertia", "note"});
       p.centre = point(c.at("position"));
+      if (c.has("inertia")) {
+        const JsonCursor in = c.at("inertia");
+        in.onlyKeys({"matrix", "unit", "source", "note"});
+        p.inertia_ptr = in.pointer();
+        const JsonCursor mtx = in.at("matrix");
+        mtx.array();
+        if (mtx.size() != 3) mtx.fail("expected a 3x3 matrix (three rows of three numbers)");
+        Mat3 I;
+        for (int r = 0; r < 3; ++r) I.row(r) = vec3(mtx.at(r)).transpose();
+        if ((I - I.transpose()).cwiseAbs().maxCoeff() > 1e-12 * (1 + I.cwiseAbs().maxCoeff()))
+          mtx.fail("an inertia matrix must be symmetric");
+        p.inertia = I;
+        p.inertia_unit = in.at("unit").string();
+        p.inertia_source = in.at("source").string();
+        a_.units.push_back({p.inertia_unit, in.at("unit").pointer(), Dim::Inertia});
+      }
     } else {
       c.at("kind").fail("unknown part kind; expected \"cuboid\", \"hollow_cylinder\" or \"point_mass\"");
     }
@@ -357,6 +373,10 @@ public:
     {
       const JsonCursor segs = root.at("segments");
       segs.array();
+      // The base is a body too.
+      if (segs.size() + 1 > kMaxBodies)
+        throw InputError(a_.file, segs.where(), std::to_string(segs.size()) + " segments",
+                         "a model may have at most " + std::to_string(kMaxBodies) + " bodies, the base included");
       for (std::size_t i = 0; i < segs.size(); ++i) {
         const JsonCursor s = segs.at(i);
         s.onlyKeys({"name", "parts", "note"});
@@ -464,6 +484,10 @@ public:
         if (e.has("own_axis")) hp.own_axis = estimate(e.at("own_axis"));
         hs.list.push_back(hp);
       }
+      if (1 + a_.segments.size() + hs.list.size() > kMaxBodies)
+        throw InputError(a_.file, list.where(), std::to_string(hs.list.size()) + " helper segments",
+                         "a model may have at most " + std::to_string(kMaxBodies) +
+                             " bodies, the base and the helper segments included");
       a_.helpers = hs;
     }
 

@@ -3,6 +3,7 @@
 #include <cctype>
 #include <cmath>
 #include <cstdio>
+#include <set>
 #include <sstream>
 #include <stdexcept>
 
@@ -193,10 +194,12 @@ StanceLoads readLoadsText(const std::string& file, const std::string& text) {
       checkName(sites, name);
       const JsonCursor s = sites.at(name);
       s.onlyKeys({"grf", "penetration"});
-      if (s.has("grf") == s.has("penetration"))
-        s.fail("a site has either \"grf\" (a force curve) or \"penetration\" (for the tissue model), not both or neither");
+      // Both may be given: the measured force loads the site, and the penetration drives
+      // the tissue model alone, so the two can be compared (never added).
+      if (!s.has("grf") && !s.has("penetration"))
+        s.fail("a site needs \"grf\" (a force curve) or \"penetration\" (for the tissue model), or both");
       if (s.has("grf")) L.grf.emplace(name, parseCurve(s.at("grf"), name, "grf"));
-      else L.penetration.emplace(name, parseCurve(s.at("penetration"), name, "penetration"));
+      if (s.has("penetration")) L.penetration.emplace(name, parseCurve(s.at("penetration"), name, "penetration"));
     }
   }
   if (root.has("base")) {
@@ -268,13 +271,22 @@ std::string loadsToText(const StanceLoads& L, const std::string& schema_ref) {
   if (!L.grf.empty() || !L.penetration.empty()) {
     o << ",\n  \"sites\": {";
     first = true;
+    std::set<std::string> names;
     for (const auto* m : {&L.grf, &L.penetration})
-      for (const auto& [name, c] : *m) {
-        o << (first ? "\n" : ",\n") << "    " << str(name) << ": {\"" << (m == &L.grf ? "grf" : "penetration") << "\": ";
-        writeCurve(o, c, "    ");
-        o << "}";
-        first = false;
+      for (const auto& kv : *m) names.insert(kv.first);
+    for (const std::string& name : names) {
+      o << (first ? "\n" : ",\n") << "    " << str(name) << ": {";
+      bool firstCurve = true;
+      for (const auto* m : {&L.grf, &L.penetration}) {
+        auto it = m->find(name);
+        if (it == m->end()) continue;
+        o << (firstCurve ? "" : ",\n      ") << "\"" << (m == &L.grf ? "grf" : "penetration") << "\": ";
+        writeCurve(o, it->second, "    ");
+        firstCurve = false;
       }
+      o << "}";
+      first = false;
+    }
     o << "\n  }";
   }
   if (L.base_force_G || L.base_moment_G) {

@@ -1,0 +1,22 @@
+#pragma once
+// Commands that take "ANATOMY.json or MODEL.json" read it through here: a compiled model
+// is read as it is, an anatomy is compiled first.
+#include <string>
+
+#include "generator/model/Model.h"
+
+namespace footmbs::cli {
+
+struct ModelInput {
+  std::string path, kind, hash;   // kind: "anatomy" | "model"
+  Model model;
+  bool has_helpers = false;        // the anatomy keeps the thesis's helper segments
+};
+
+ModelInput readModelInput(const std::string& path);
+
+// The project's default loads file: loads/stance-synthetic.json below the working
+// directory, else below the source tree the binary was built from.
+std::string defaultLoadsPath();
+
+}  // namespace footmbs::cli

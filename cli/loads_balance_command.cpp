@@ -1,0 +1,45 @@
+// footmbs loads balance: joint torques (and tissue penetrations) made consistent with a
+// model by inverse dynamics, so that the verifier's `all` case shows only what the
+// model adds.
+#include <filesystem>
+#include <iostream>
+
+#include "cli/Commands.h"
+#include "cli/ModelInput.h"
+#include "generator/common/FileIO.h"
+#include "loads/src/Loads.h"
+#include "verify/Balance.h"
+
+namespace footmbs::cli {
+
+void addLoadsBalance(CLI::App& group, int& status) {
+  auto* cmd = group.add_subcommand("balance", "replace a loads file's torques by the inverse dynamics of a model "
+                                              "(and add tissue penetrations that carry its GRFs)");
+  auto input = std::make_shared<std::string>();
+  auto loadsIn = std::make_shared<std::string>();
+  auto out = std::make_shared<std::string>();
+  auto opt = std::make_shared<verify::BalanceOptions>();
+  cmd->add_option("INPUT", *input, "anatomy (.json) or compiled model (.model.json)")->required();
+  cmd->add_option("LOADS", *loadsIn, "loads file whose angle and GRF curves are kept")->required();
+  cmd->add_option("-o,--output", *out, "loads file to write")->required();
+  cmd->add_option("--points", opt->points, "support points of the new curves over 0-100 %")
+      ->check(CLI::Range(2, 100000))->capture_default_str();
+  cmd->add_flag("!--no-penetration", opt->penetration, "keep the file's penetration curves");
+  cmd->callback([=, &status] {
+    status = guarded([&] {
+      const ModelInput mi = readModelInput(*input);
+      const loads::StanceLoads L = loads::readLoadsFile(*loadsIn);
+      loads::checkAgainstModel(L, mi.model);
+      const loads::StanceLoads B = verify::balanceLoads(mi.model, L, *opt);
+      namespace fs = std::filesystem;
+      const fs::path schema = fs::path(FOOTMBS_SOURCE_DIR) / "schema" / "loads.schema.json";
+      const fs::path dir = fs::absolute(fs::path(*out)).parent_path().lexically_normal();
+      writeFileAtomic(*out, loads::loadsToText(B, schema.lexically_normal().lexically_relative(dir).generic_string()));
+      std::cout << "balanced " << B.torque.size() << " torque and " << B.penetration.size() << " penetration curves against "
+                << mi.model.name << "; wrote " << *out << "\n";
+      return 0;
+    });
+  });
+}
+
+}  // namespace footmbs::cli

@@ -1,0 +1,54 @@
+#include "verify/EngineSet.h"
+
+#include <limits>
+#include <stdexcept>
+
+#include "targets/simbody/SimbodyEngine.h"
+
+namespace footmbs::verify {
+
+const char* engineName(int e) {
+  switch (e) {
+    case kAba: return "aba";
+    case kCrba: return "crba";
+    case kSimbody: return "simbody";
+  }
+  return "?";
+}
+
+EngineSet::EngineSet(const Model& model) : model_(model), abaModel_(model), abaData_(abaModel_) {
+  // Simbody refuses some faulty models outright (a zero axis cannot become a UnitVec3);
+  // that is a finding, not a crash, and the other two paths still run.
+  try {
+    simbody_ = std::make_unique<sim::SimbodyEngine>(model);
+  } catch (const std::exception& e) {
+    simbodyError_ = e.what();
+  }
+}
+
+EngineSet::~EngineSet() = default;
+
+void EngineSet::runOne(int engine, const State& s, const Loading& l, DynamicsResult& out) {
+  switch (engine) {
+    case kAba: aba::forwardDynamics(abaModel_, abaData_, s, l, out); break;
+    case kCrba: aba::crbaForwardDynamics(abaModel_, abaData_, s, l, out); break;
+    case kSimbody:
+      if (!simbody_) break;
+      // Simbody refuses a non-finite state (and throws from inside realize); for the
+      // verifier that is a non-finite result like any other, reported where it arises.
+      try {
+        if (!s.q.allFinite() || !s.v.allFinite()) throw std::domain_error("non-finite state");
+        simbody_->forward(s, l, out);
+      } catch (const std::exception&) {
+        out.qddot.setConstant(std::numeric_limits<double>::quiet_NaN());
+        out.kinetic_energy = out.potential_energy = std::numeric_limits<double>::quiet_NaN();
+      }
+      break;
+  }
+}
+
+void EngineSet::run(const State& s, const Loading& l, DynamicsResult out[kEngines]) {
+  for (int e = 0; e < kEngines; ++e) runOne(e, s, l, out[e]);
+}
+
+}  // namespace footmbs::verify

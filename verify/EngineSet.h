@@ -1,0 +1,47 @@
+#pragma once
+// The three dynamics paths built from one compiled model: our ABA, our CRBA/RNEA, and
+// Simbody. They share the Model and nothing else; the verifier hands each the same
+// State and Loading and compares what comes back.
+#include <memory>
+#include <string>
+
+#include "targets/aba/Aba.h"
+#include "targets/common/Loading.h"
+
+namespace footmbs::sim {
+class SimbodyEngine;
+}
+
+namespace footmbs::verify {
+
+enum EngineId { kAba = 0, kCrba = 1, kSimbody = 2, kEngines = 3 };
+const char* engineName(int e);
+
+class EngineSet {
+public:
+  explicit EngineSet(const Model& model);
+  ~EngineSet();
+  EngineSet(const EngineSet&) = delete;
+  EngineSet& operator=(const EngineSet&) = delete;
+
+  const Model& model() const { return model_; }
+  bool hasSimbody() const { return static_cast<bool>(simbody_); }
+  const std::string& simbodyError() const { return simbodyError_; }
+
+  // Forward dynamics in every available engine.
+  void run(const State& s, const Loading& l, DynamicsResult out[kEngines]);
+  void runOne(int engine, const State& s, const Loading& l, DynamicsResult& out);
+
+  aba::AbaModel& abaModel() { return abaModel_; }
+  aba::AbaData& abaData() { return abaData_; }
+  sim::SimbodyEngine* simbody() { return simbody_.get(); }
+
+private:
+  const Model& model_;
+  aba::AbaModel abaModel_;
+  aba::AbaData abaData_;
+  std::unique_ptr<sim::SimbodyEngine> simbody_;
+  std::string simbodyError_;
+};
+
+}  // namespace footmbs::verify

@@ -1,0 +1,39 @@
+#include "verify/RandomStates.h"
+
+#include <Eigen/Geometry>
+
+namespace footmbs::verify {
+
+void randomStateAndLoading(const Model& m, std::mt19937_64& rng, State& s, Loading& l) {
+  std::uniform_real_distribution<double> unit(-1.0, 1.0);
+  s = State::zero(m);
+  for (const Joint& j : m.joints) {
+    if (j.type == JointType::Revolute) {
+      s.q[j.q_index] = M_PI * unit(rng);
+      s.v[j.v_index] = 10.0 * unit(rng);
+    } else if (j.type == JointType::Free) {
+      Eigen::Vector4d qv(unit(rng), unit(rng), unit(rng), unit(rng));
+      qv.normalize();
+      s.q.segment<4>(j.q_index) = qv;
+      for (int k = 0; k < 3; ++k) s.q[j.q_index + 4 + k] = 0.1 * unit(rng);
+      for (int k = 0; k < 6; ++k) s.v[j.v_index + k] = 10.0 * unit(rng);
+    }
+  }
+  l = Loading{};
+  l.gravity_G = m.gravity_G;
+  l.tau = Eigen::VectorXd::Zero(m.nv);
+  for (const Joint& j : m.joints)
+    if (j.type == JointType::Revolute) l.tau[j.v_index] = 5.0 * unit(rng);
+  if (m.bodies.empty()) return;
+  std::uniform_int_distribution<int> bodyPick(0, static_cast<int>(m.bodies.size()) - 1);
+  for (int k = 0; k < 3; ++k) {
+    StationForce f;
+    f.body = bodyPick(rng);
+    f.p_BoS_B = m.bodies[f.body].p_BoBcm_B + 0.05 * Vec3(unit(rng), unit(rng), unit(rng));
+    Vec3 dir(unit(rng), unit(rng), unit(rng));
+    f.f_G = 1000.0 * std::abs(unit(rng)) * dir / std::max(dir.norm(), 1e-3) * std::min(1.0, dir.norm());
+    l.station_forces.push_back(f);
+  }
+}
+
+}  // namespace footmbs::verify

@@ -1,0 +1,119 @@
+#include "verify/StanceCases.h"
+
+#include <Eigen/Geometry>
+#include <limits>
+
+#include "loads/src/StanceLoads.h"
+
+namespace footmbs::verify {
+
+const char* toString(LoadCase c) {
+  switch (c) {
+    case LoadCase::Gravity: return "gravity";
+    case LoadCase::Velocity: return "velocity";
+    case LoadCase::Torques: return "torques";
+    case LoadCase::Grf: return "grf";
+    case LoadCase::Tissue: return "tissue";
+    case LoadCase::All: return "all";
+  }
+  return "?";
+}
+
+const char* describe(LoadCase c) {
+  switch (c) {
+    case LoadCase::Gravity: return "gravity only, at rest in the curves' pose";
+    case LoadCase::Velocity: return "velocity terms only: q' from the curves, no load";
+    case LoadCase::Torques: return "joint torques from the curves only, at rest";
+    case LoadCase::Grf: return "ground reaction forces at the contact sites only, at rest";
+    case LoadCase::Tissue: return "sole tissue only: the curves' penetration, each engine's own site kinematics, at rest";
+    case LoadCase::All: return "all together: gravity, velocity, torques, joint springs and dampers, and at each site its ground reaction force, or the sole tissue where the loads give no force";
+  }
+  return "?";
+}
+
+std::vector<Vec3> sitePositions(const Model& m, const Eigen::VectorXd& q) {
+  std::vector<Mat3> R_GB(m.bodies.size());
+  std::vector<Vec3> p_GoBo_G(m.bodies.size());
+  for (std::size_t b = 0; b < m.bodies.size(); ++b) {
+    const Joint& j = m.joints[m.bodies[b].parent_joint];
+    const Mat3 R_GP = j.parent == kGround ? Mat3::Identity() : R_GB[j.parent];
+    const Vec3 p_GoPo_G = j.parent == kGround ? Vec3::Zero() : p_GoBo_G[j.parent];
+    Mat3 R_PB = Mat3::Identity();
+    Vec3 p_JoBo_P = Vec3::Zero();
+    if (j.type == JointType::Revolute && j.axis_P.norm() > 0)
+      R_PB = Eigen::AngleAxisd(q[j.q_index], j.axis_P.normalized()).toRotationMatrix();
+    if (j.type == JointType::Free) {
+      R_PB = Eigen::Quaterniond(q[j.q_index], q[j.q_index + 1], q[j.q_index + 2], q[j.q_index + 3]).normalized().toRotationMatrix();
+      p_JoBo_P = q.segment<3>(j.q_index + 4);
+    }
+    R_GB[b] = R_GP * R_PB;
+    p_GoBo_G[b] = p_GoPo_G + R_GP * (j.p_PoJo_P + p_JoBo_P);
+  }
+  std::vector<Vec3> out;
+  for (const ContactSite& s : m.sites) out.push_back(p_GoBo_G[s.body] + R_GB[s.body] * s.p_BoS_B);
+  return out;
+}
+
+namespace {
+double lookup(const std::map<std::string, double>& m, const std::string& k) {
+  auto it = m.find(k);
+  return it == m.end() ? 0.0 : it->second;
+}
+}  // namespace
+
+Eigen::VectorXd targetQddot(const Model& m, const loads::Sample& s) {
+  Eigen::VectorXd t = Eigen::VectorXd::Zero(m.nv);
+  for (const Joint& j : m.joints)
+    if (j.type == JointType::Revolute) t[j.v_index] = lookup(s.qddot, j.name);
+  return t;
+}
+
+void buildCase(const Model& m, const loads::Sample& s, LoadCase c, State& state, Loading& l) {
+  state = State::zero(m);
+  const bool moving = c == LoadCase::Velocity || c == LoadCase::All;
+  for (const Joint& j : m.joints) {
+    if (j.type != JointType::Revolute) continue;
+    state.q[j.q_index] = lookup(s.q, j.name);
+    if (moving) state.v[j.v_index] = lookup(s.qdot, j.name);
+  }
+  l = Loading{};
+  l.gravity_G = (c == LoadCase::Gravity || c == LoadCase::All) ? m.gravity_G : Vec3::Zero();
+  l.joint_springs = c == LoadCase::All;
+  l.tau = Eigen::VectorXd::Zero(m.nv);
+  if (c == LoadCase::Torques || c == LoadCase::All)
+    for (const Joint& j : m.joints)
+      if (j.type == JointType::Revolute) l.tau[j.v_index] = lookup(s.tau, j.name);
+  if (c == LoadCase::Grf || c == LoadCase::All) {
+    for (const ContactSite& site : m.sites) {
+      const double F = lookup(s.grf, site.name);
+      if (F == 0) continue;
+      // The ground pushes the foot up, and z points down.
+      l.station_forces.push_back({site.body, site.p_BoS_B, Vec3(0, 0, -F)});
+    }
+    l.base_force_G = s.base_force_G;
+    l.base_moment_G = s.base_moment_G;
+  }
+  if (c == LoadCase::Tissue || c == LoadCase::All) {
+    l.tissue.enabled = true;
+    l.tissue.ground_z = 0;
+    l.tissue.offset.assign(m.sites.size(), 0.0);
+    l.tissue.offset_rate.assign(m.sites.size(), 0.0);
+    // With the leg fixed the ground has no single pose that matches a stance pose, so
+    // the ground is placed per site: in the curves' pose each site penetrates by the
+    // curve's amount. The placement uses the verifier's own kinematics; each engine then
+    // finds the penetration from its own, so an engine with wrong site kinematics shows.
+    const std::vector<Vec3> p_GoS_G = sitePositions(m, state.q);
+    for (std::size_t i = 0; i < m.sites.size(); ++i) {
+      // Under `all` no site is loaded twice: a site with a measured GRF takes that, and
+      // its tissue is kept off the ground (an infinitely distant ground never touches).
+      if (c == LoadCase::All && s.grf.count(m.sites[i].name)) {
+        l.tissue.offset[i] = -std::numeric_limits<double>::infinity();
+        continue;
+      }
+      l.tissue.offset[i] = lookup(s.penetration, m.sites[i].name) - p_GoS_G[i].z();
+      l.tissue.offset_rate[i] = moving ? lookup(s.penetration_rate, m.sites[i].name) : 0.0;
+    }
+  }
+}
+
+}  // namespace footmbs::verify
