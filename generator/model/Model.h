@@ -26,6 +26,13 @@ using Mat3 = Eigen::Matrix3d;
 // Index of the ground (the fixed world) wherever a body index is expected.
 constexpr int kGround = -1;
 
+// Most bodies a model may have (the base included); both readers, the anatomy compiler
+// and the model file reader, refuse more with an InputError. A foot has 8-14 bodies.
+// The limit keeps every command bounded: reading and compiling look names up linearly
+// (n^2), and verify solves CRBA's dense n x n mass matrix (n^3) thousands of times; at
+// 100 bodies a default verify takes minutes, at 10,000 it would need 800 MB per matrix.
+constexpr std::size_t kMaxBodies = 100;
+
 enum class JointType { Revolute, Weld, Free };
 const char* toString(JointType t);
 
