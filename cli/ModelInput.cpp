@@ -22,6 +22,7 @@ ModelInput readModelInput(const std::string& path) {
     mi.kind = "anatomy";
     mi.model = compileAnatomy(path, doc);
     mi.has_helpers = doc.is_object() && doc.contains("helpers");
+    if (doc.is_object() && doc.contains("published")) mi.published = doc["published"];
   }
   return mi;
 }

@@ -3,6 +3,7 @@
 // is read as it is, an anatomy is compiled first.
 #include <string>
 
+#include "generator/common/Json.h"
 #include "generator/model/Model.h"
 
 namespace footmbs::cli {
@@ -11,6 +12,7 @@ struct ModelInput {
   std::string path, kind, hash;   // kind: "anatomy" | "model"
   Model model;
   bool has_helpers = false;        // the anatomy keeps the thesis's helper segments
+  Json published;                  // the anatomy's "published" block (thesis tables), if any
 };
 
 ModelInput readModelInput(const std::string& path);

@@ -57,6 +57,7 @@ int runVerify(const VerifyOptions& o) {
 
   Json results = verify::runVerification(in, o.settings);
   results["model_compiled"] = modelToJson(mi.model);
+  if (mi.published.is_object()) results["published"] = mi.published;
   if (!baseline.is_null()) results["baseline"] = verify::compareBaseline(baseline, results, o.baseline);
 
   const std::string dir = o.out.empty() ? "out/" + mi.model.name : o.out;

@@ -11,6 +11,7 @@
 #include "reports/ModelTables.h"
 #include "reports/NumberFormat.h"
 #include "reports/Plot.h"
+#include "reports/Published.h"
 
 namespace footmbs::report {
 
@@ -141,7 +142,13 @@ std::string verifyReportMarkdown(const Json& r) {
   if (r["findings"].empty()) md << "None.\n\n";
   else md << findingsTable(r) << "\n";
 
-  md << "## The model\n\n![The compiled model in three views](model.svg)\n\n" << modelSection(m) << "\n";
+  // The thesis's published values travel in results.json when the input was an anatomy
+  // that carries them, so the report can set ours beside theirs.
+  PublishedValues published;
+  const bool havePublished = r.contains("published") && r["published"].is_object();
+  if (havePublished) published = publishedValuesFromAnatomy("results.json", Json{{"published", r["published"]}});
+  md << "## The model\n\n![The compiled model in three views](model.svg)\n\n"
+     << modelSection(m, havePublished ? &published : nullptr) << "\n";
 
   md << "## Agreement\n\nTolerances: ABA vs Simbody |a - b| <= " << g(r["settings"]["tol_simbody"])
      << " (1 + |a|), ABA vs CRBA/RNEA <= " << g(r["settings"]["tol_crba"]) << " (1 + |a|); the relative difference is |a - b| / (1 + |a|).\n\n";

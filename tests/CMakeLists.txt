@@ -41,3 +41,4 @@ footmbs_test(test_loads SOURCES loads/test_spline.cpp loads/test_curves.cpp load
 footmbs_test(test_verify SOURCES verify/test_verify_default.cpp verify/test_verify_thesis.cpp verify/test_verify_corpus.cpp
   verify/test_verify_report.cpp
   LIBS fmbs_common)
+footmbs_test(test_balance SOURCES verify/test_balance.cpp LIBS fmbs_verify fmbs_generator)

@@ -369,10 +369,8 @@ void checkSizesAndSites(const Model& m, const Locator& loc, const Settings& s, L
       }
     }
     Finding f{"site-far-from-body", Severity::Error, "", m.bodies[site.body].name, "site " + site.name,
-              loc.modelInput ? loc.site(site, "body") : "", loc.input()};
-    // The anatomy names a site's body in the site's own entry.
-    if (f.pointer.empty()) f.pointer = Locator::pick(site.derived_from, "p_BoS_B", "/sites/");
-    if (!loc.modelInput && !f.pointer.empty()) f.pointer = f.pointer.substr(0, f.pointer.find('/', 7)) + "/body";
+              "/sites/" + std::to_string(&site - &m.sites[0]) + "/body", loc.input()};
+    // Both files list the sites in the same order and name a site's body in its entry.
     f.message = "contact site " + site.name + " is " + fmt(d) + " m from the geometry of its body " +
                 m.bodies[site.body].name + (best != site.body ? "; it lies " + fmt(bestD) + " m from " + m.bodies[best].name : "");
     f.cause = best != site.body ? "the site is attached to the wrong body" : "the site point is misplaced or in the wrong unit";

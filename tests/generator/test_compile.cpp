@@ -280,6 +280,7 @@ TEST_CASE("the thesis variant compiles in all four join modes") {
 TEST_CASE("welded massless helpers are fused into their parents unless the file keeps them") {
   Json doc = parseJsonFile(kThesis);
   doc["helpers"]["keep_separate"] = false;
+  doc["helpers"]["join"] = "weld";   // the shipped variant joins them coaxially
   const Model fused = compileAnatomy("thesis-fused.json", doc);
   const Model& dflt = defaultModel();
   CHECK(fused.bodies.size() == dflt.bodies.size());

@@ -57,7 +57,8 @@ TEST_CASE("synthetic loads: every joint and site, declared synthetic, no jumps",
   }
   CHECK(L.angle.size() == 8);
   CHECK(L.grf.size() == 7);
-  CHECK(L.penetration.empty());
+  // Balanced penetrations (footmbs loads balance) beside the GRFs, for the tissue case.
+  CHECK(L.penetration.size() == 7);
   CHECK(L.hash.size() == 16);
   for (const auto& j : L.jumps()) INFO(describe(j));
   CHECK(L.jumps().empty());
@@ -136,30 +137,21 @@ TEST_CASE("synthetic angle ranges are those of real gait", "[synthetic]") {
   }
 }
 
-TEST_CASE("synthetic torques are the quasi-static balance of the site forces (docs/loads.md)", "[synthetic]") {
-  // Recomputed here from the documented moment arms (thesis A_x, m).
+TEST_CASE("synthetic torques have the magnitudes of walking (docs/loads.md)", "[synthetic]") {
+  // The torques are balanced against the default model by `footmbs loads balance`
+  // (inverse dynamics; tests/verify/test_balance.cpp checks that they are). Here: their
+  // size. Ankle plantarflexor moment late in stance: about 1.4 N m/kg for 70 kg.
   const auto& L = synthetic();
-  const std::map<std::string, double> siteX = {{"TCN", -0.050}, {"1T", 0.1371}, {"2T", 0.1461}, {"3T", 0.1395},
-                                               {"4T", 0.1266},  {"5T", 0.1180},  {"MP", 0.1671}};
-  const std::map<std::string, std::pair<double, std::vector<std::string>>> joints = {
-      {"TC", {0.0, {"TCN", "1T", "2T", "3T", "4T", "5T", "MP"}}}, {"TT", {0.0344, {"1T", "2T", "3T", "4T", "5T", "MP"}}},
-      {"1T", {0.0770, {"1T", "MP"}}}, {"3T", {0.0699, {"3T"}}}, {"4T", {0.0577, {"4T"}}},
-      {"5T", {0.0507, {"5T"}}},       {"MP", {0.1371, {"MP"}}}};
-  double tcMin = 0;
+  double tcMin = 0, tcMax = 0;
   for (double p = 0; p <= 100; p += 0.5) {
     const auto s = sample(L, p);
-    for (const auto& [j, def] : joints) {
-      double tau = 0;
-      for (const auto& site : def.second) tau -= (siteX.at(site) - def.first) * s.grf.at(site);
-      INFO(j << " at " << p << " %");
-      CHECK(s.tau.at(j) == Approx(tau).margin(1e-6));
-    }
-    CHECK(s.tau.at("TCN") == Approx(0.010 * s.grf.at("TCN")).margin(1e-6));
     tcMin = std::min(tcMin, s.tau.at("TC"));
+    tcMax = std::max(tcMax, s.tau.at("TC"));
+    for (const auto& [j, t] : s.tau) CHECK(std::abs(t) < 120);
   }
-  // Ankle plantarflexor moment late in stance: about 1.4 N m/kg for 70 kg.
   CHECK(tcMin < -80);
   CHECK(tcMin > -110);
+  CHECK(tcMax < 20);   // a small dorsiflexor moment at heel strike only
 }
 
 TEST_CASE("loads writer: same loads give the same bytes and read back to the same curves", "[file]") {
@@ -230,7 +222,7 @@ TEST_CASE("bad loads files give one line naming file, pointer, value and rule", 
       {"no schema", replaced(good, "\"$schema\": \"../schema/loads.schema.json\", ", ""), "/", "\"$schema\""},
       {"other schema", replaced(good, "loads.schema.json", "anatomy.schema.json"), "/$schema", "loads.schema.json"},
       {"bad joint name", replaced(good, "\"MP\"", "\"M P\""), "/joints/M P", "names may contain"},
-      {"site with both", replaced(good, "\"joints\"", "\"sites\": {\"TCN\": {}}, \"joints\""), "/sites/TCN", "either \"grf\""},
+      {"site with neither", replaced(good, "\"joints\"", "\"sites\": {\"TCN\": {}}, \"joints\""), "/sites/TCN", "needs \"grf\""},
       {"base frame", replaced(good, "\"joints\"", "\"base\": {\"frame\": \"B\", \"force\": {}}, \"joints\""), "/base/frame", "model frame"},
       {"duplicate key", replaced(good, "\"name\": \"t\",", "\"name\": \"t\", \"name\": \"u\","), "1:", "duplicate key"},
       {"too many knots", bigCurve(kMaxKnots + 1), "/joints/TC/angle/percent", "2 to 100000"},

@@ -39,6 +39,22 @@ std::string write(const std::string& dir, const std::string& name, const Json& d
   return path;
 }
 
+// The singular hinges that are causes, not victims of a singular descendant.
+std::vector<Json> rootSingular(const Json& results) {
+  std::vector<Json> out;
+  for (const Json& f : findingsOf(results, "singular-hinge-inertia")) {
+    if (f["evidence"].contains("root_cause")) {
+      out.push_back(f);
+      continue;
+    }
+    // A victim names its cause.
+    bool names = false;
+    for (auto it = f["evidence"].begin(); it != f["evidence"].end(); ++it) names |= it.key() == "caused_by_MP";
+    CHECK(names);
+  }
+  return out;
+}
+
 // The findings of `code`; the case must produce at least one and exit 1.
 std::vector<Json> expectFault(const VerifyRun& r, const std::string& code) {
   INFO(r.cli.out << r.cli.err);
@@ -64,7 +80,7 @@ TEST_CASE("corpus: a massless leaf segment") {
   CHECK(f[0]["severity"] == "error");
   CHECK(f[0]["pointer"] == "/bodies/" + std::to_string(toe) + "/mass");
   CHECK(f[0]["input"] == "model");
-  const auto s = findingsOf(r.results, "singular-hinge-inertia");
+  const auto s = rootSingular(r.results);
   REQUIRE(s.size() == 1);
   CHECK(s[0]["joint"] == "MP");
   CHECK(s[0]["body"] == "toe1");
@@ -82,7 +98,7 @@ TEST_CASE("corpus: a near-massless leaf segment (1e-9 kg)") {
   const auto f = expectFault(r, "near-massless-body");
   REQUIRE(f.size() == 1);
   CHECK(f[0]["body"] == "toe1");
-  const auto s = findingsOf(r.results, "singular-hinge-inertia");
+  const auto s = rootSingular(r.results);
   REQUIRE(s.size() == 1);
   CHECK(s[0]["joint"] == "MP");
   // Relative, not absolute: D is far above MuJoCo's 1e-15 and still flagged.

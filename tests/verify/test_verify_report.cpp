@@ -2,7 +2,9 @@
 // and well-formed SVG, numbers equal to results.json, the thesis variant's cause in the
 // verdict, re-rendering from results.json gives the same bytes, and --baseline.
 #include <catch2/catch.hpp>
+#include <filesystem>
 #include <regex>
+#include <sstream>
 
 #include "tests/verify/VerifyRun.h"
 

@@ -1,6 +1,8 @@
 // The thesis's own tree, with its massless helper segments: the verifier reproduces an
 // explosion of the kind the thesis saw, names its cause, and shows every join mode.
 #include <catch2/catch.hpp>
+#include <map>
+#include <set>
 
 #include "tests/verify/VerifyRun.h"
 
@@ -39,9 +41,17 @@ TEST_CASE("thesis variant: an explosion orders of magnitude beyond the bound, wi
   bool helperNamed = false;
   for (const Json& f : singular) {
     INFO(f.dump());
+    CHECK(!f["pointer"].get<std::string>().empty());
+    if (!f["evidence"].contains("root_cause")) {
+      // A victim: its D is not finite because a descendant's is zero; it says which.
+      bool names = false;
+      for (auto it = f["evidence"].begin(); it != f["evidence"].end(); ++it)
+        if (it.key().rfind("caused_by_", 0) == 0) names = true;
+      CHECK(names);
+      continue;
+    }
     CHECK(f["evidence"]["ratio"].get<double>() < 1e-9);
     if (isHelper(f["body"]) && f["cause"].get<std::string>().find("coaxial") != std::string::npos) helperNamed = true;
-    CHECK(!f["pointer"].get<std::string>().empty());
   }
   CHECK(helperNamed);
   // Each implausible acceleration is explained by one of them, with the load that drives it.
