@@ -2,6 +2,7 @@
 // Runs the footmbs binary the way a user does, for end-to-end tests of exit status,
 // messages and files.
 #include <sys/wait.h>
+#include <unistd.h>
 
 #include <array>
 #include <cstdio>
@@ -35,9 +36,10 @@ inline void spit(const std::string& path, const std::string& content) {
   std::ofstream(path, std::ios::binary) << content;
 }
 
-// A fresh, empty directory under the build's temp area, removed and recreated per call.
+// A fresh, empty directory under the temp area, removed and recreated per call. The
+// process id keeps test executables that ctest runs in parallel out of each other's way.
 inline std::string scratchDir(const std::string& name) {
-  auto dir = std::filesystem::temp_directory_path() / ("footmbs-test-" + name);
+  auto dir = std::filesystem::temp_directory_path() / ("footmbs-test-" + std::to_string(::getpid()) + "-" + name);
   std::filesystem::remove_all(dir);
   std::filesystem::create_directories(dir);
   return dir.string();
