@@ -38,6 +38,15 @@ footmbs_test(test_engines SOURCES engines/test_simbody_closed_form.cpp engines/t
 footmbs_test(test_loads SOURCES loads/test_spline.cpp loads/test_curves.cpp loads/test_files.cpp loads/test_mot.cpp loads/test_cli.cpp
   loads/test_model_match.cpp LIBS fmbs_loads fmbs_generator)
 
+# Hardening (issue 8): the bad-input corpus through the CLI; fuzz crashers, numerical
+# faults, SIGKILL during verify, resource bounds. The fuzz targets need clang.
+footmbs_test(test_bad_inputs SOURCES bad-inputs/test_bad_inputs.cpp LIBS fmbs_common)
+footmbs_test(test_hardening SOURCES hardening/test_fuzz_regressions.cpp hardening/test_numerical_faults.cpp
+  hardening/test_atomic_kill.cpp hardening/test_resource_bounds.cpp fuzz/Readers.cpp LIBS fmbs_generator fmbs_loads fmbs_aba)
+if(FOOTMBS_FUZZ)
+  add_subdirectory(fuzz)
+endif()
+
 footmbs_test(test_verify SOURCES verify/test_verify_default.cpp verify/test_verify_thesis.cpp verify/test_verify_corpus.cpp
   verify/test_verify_report.cpp
   LIBS fmbs_common)

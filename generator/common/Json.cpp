@@ -33,6 +33,7 @@ public:
   std::string rule;            // empty while no failure
   std::size_t byte = 0;        // offset of the failure, when known
   std::string token;           // offending token, to locate semantic failures
+  bool too_deep = false;       // located by depth, see nestingTooDeepAt
 
   bool null() override { return put(Json(nullptr)); }
   bool boolean(bool v) override { return put(Json(v)); }
@@ -79,8 +80,10 @@ public:
 
 private:
   bool open(Json v) {
-    if (stack_.size() >= static_cast<std::size_t>(kMaxJsonDepth))
+    if (stack_.size() >= static_cast<std::size_t>(kMaxJsonDepth)) {
+      too_deep = true;
       return semantic("nesting deeper than " + std::to_string(kMaxJsonDepth) + " levels", "");
+    }
     stack_.push_back(put(std::move(v)));
     return true;
   }
@@ -120,13 +123,34 @@ std::size_t nthOccurrence(const std::string& text, const std::string& token, std
   return at;
 }
 
+// Byte offset of the bracket that opens level kMaxJsonDepth + 1 (SAX events carry no
+// position), or the end of the text.
+std::size_t nestingTooDeepAt(const std::string& text) {
+  int level = 0;
+  bool inString = false;
+  for (std::size_t i = 0; i < text.size(); ++i) {
+    const char c = text[i];
+    if (inString) {
+      if (c == '\\') ++i;
+      else if (c == '"') inString = false;
+    } else if (c == '"') {
+      inString = true;
+    } else if (c == '{' || c == '[') {
+      if (++level > kMaxJsonDepth) return i;
+    } else if (c == '}' || c == ']') {
+      --level;
+    }
+  }
+  return text.size();
+}
+
 }  // namespace
 
 Json parseJsonText(const std::string& file, const std::string& text) {
   LocatingSax sax;
   const bool ok = Json::sax_parse(text, &sax, nlohmann::detail::input_format_t::json, true, false);
   if (ok && sax.rule.empty()) return std::move(sax.result);
-  std::size_t byte = sax.byte;
+  std::size_t byte = sax.too_deep ? nestingTooDeepAt(text) : sax.byte;
   if (!sax.token.empty()) {
     // Semantic failures (overflow, duplicate key) come without a position from the
     // lexer; the offending token is searched in the text. For a key this finds the

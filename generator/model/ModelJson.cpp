@@ -140,13 +140,20 @@ Model modelFromJson(const std::string& file, const Json& doc) {
   m.name = root.at("name").string();
   if (root.has("anatomy")) {
     const JsonCursor a = root.at("anatomy");
-    if (a.has("file")) m.anatomy_file = a.at("file").node().is_string() ? a.at("file").node().get<std::string>() : "";
-    if (a.has("fnv1a64")) m.anatomy_hash = a.at("fnv1a64").string();
+    // Either may be empty: a model written by hand has no anatomy, and is written back so.
+    for (const auto& [key, into] : {std::pair{"file", &m.anatomy_file}, std::pair{"fnv1a64", &m.anatomy_hash}})
+      if (a.has(key)) {
+        if (!a.at(key).node().is_string()) a.at(key).fail("expected a string");
+        *into = a.at(key).node().get<std::string>();
+      }
   }
   m.gravity_G = readVec(root.at("gravity_G"));
 
   const JsonCursor bodies = root.at("bodies");
   bodies.array();
+  if (bodies.size() > kMaxBodies)
+    throw InputError(file, bodies.where(), std::to_string(bodies.size()) + " bodies",
+                     "a model may have at most " + std::to_string(kMaxBodies) + " bodies");
   std::vector<std::string> parentJointNames;
   for (std::size_t i = 0; i < bodies.size(); ++i) {
     const JsonCursor jb = bodies.at(i);
