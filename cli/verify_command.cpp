@@ -2,6 +2,7 @@
 // DIR/results.json and DIR/report.md. Exit 0: engines agree and no fault; 1: something
 // is wrong; 2: bad input.
 #include <filesystem>
+#include <future>
 #include <iostream>
 
 #include "cli/Commands.h"
@@ -24,6 +25,7 @@ struct VerifyOptions {
   std::string input, loads, out, baseline;
   verify::Settings settings;
   bool sweepHelpers = true;
+  unsigned threads = 0;
 };
 
 int runVerify(const VerifyOptions& o) {
@@ -42,6 +44,7 @@ int runVerify(const VerifyOptions& o) {
   in.loads = &stance;
   in.loads_file = loadsPath;
   in.loads_hash = stance.hash;
+  in.threads = o.threads;
   if (mi.has_helpers && o.sweepHelpers) {
     const std::pair<const char*, HelperJoin> modes[] = {{"weld", HelperJoin::Weld},
                                                         {"own-axis", HelperJoin::OwnAxis},
@@ -63,8 +66,10 @@ int runVerify(const VerifyOptions& o) {
   const std::string dir = o.out.empty() ? "out/" + mi.model.name : o.out;
   // The report and its figures first, results.json last: a run killed part-way leaves
   // the previous results.json, and every file that exists is whole (atomic writes).
+  // results.json is serialized while the report is drawn (both only read `results`).
+  std::future<std::string> resultsText = std::async(std::launch::async, [&results] { return results.dump(1) + "\n"; });
   report::writeVerifyReport(results, dir);
-  writeFileAtomic(dir + "/results.json", results.dump(1) + "\n");
+  writeFileAtomic(dir + "/results.json", resultsText.get());
   const int status = verify::exitStatus(results);
   std::cout << results["verdict"]["text"].get<std::string>() << "\n";
   std::cout << "verify: results in " << dir << "/results.json, report in " << dir << "/report.md\n";
@@ -94,6 +99,8 @@ void addVerifyCommand(CLI::App& app, int& status) {
       ->check(CLI::PositiveNumber);
   cmd->add_option("--sim-duration", o->settings.sim_duration, "s, passive forward simulation")->check(CLI::PositiveNumber);
   cmd->add_option("--sim-step", o->settings.sim_step, "s, RK4 step of the simulation")->check(CLI::PositiveNumber);
+  cmd->add_option("--threads", o->threads, "Threads for the independent checks (default: one per core); the results do not depend on it")
+      ->check(CLI::Range(1u, 64u));
   cmd->add_flag("!--no-helper-sweep", o->sweepHelpers, "Do not compile the helper segments in every join mode");
   cmd->callback([o, &status] { status = guarded([&] { return runVerify(*o); }); });
 }

@@ -5,12 +5,14 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <stdexcept>
+#include <thread>
 
 extern char** environ;
 
@@ -63,16 +65,16 @@ std::string firstLine(const std::string& s) {
   return last;
 }
 
-// Runs `gnuplot -d script` with the temp dir as working directory (via posix_spawn, no
-// shell, so no quoting of paths is involved) and returns its exit status.
-int spawnGnuplot(const fs::path& dir) {
-  const std::string errPath = (dir / "gnuplot.err").string();
+// Starts `gnuplot -d dir/SCRIPT` with the temp dir as working directory (via
+// posix_spawn, no shell, so no quoting of paths is involved), stderr into dir/ERR.
+pid_t startGnuplot(const fs::path& dir, const std::string& scriptName, const std::string& errName) {
+  const std::string errPath = (dir / errName).string();
   posix_spawn_file_actions_t actions;
   posix_spawn_file_actions_init(&actions);
   posix_spawn_file_actions_addopen(&actions, STDIN_FILENO, "/dev/null", O_RDONLY, 0);
   posix_spawn_file_actions_addopen(&actions, STDOUT_FILENO, "/dev/null", O_WRONLY, 0);
   posix_spawn_file_actions_addopen(&actions, STDERR_FILENO, errPath.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0600);
-  const std::string script = (dir / "plot.gp").string();
+  const std::string script = (dir / scriptName).string();
   // gnuplot resolves `set output` relative to its working directory; `cd` as the first
   // command keeps the whole run inside the temp dir without changing ours.
   std::string a0 = "gnuplot", a1 = "-d", a2 = "-e", a3 = "cd " + gnuplotQuote(dir.string()), a4 = script;
@@ -81,11 +83,18 @@ int spawnGnuplot(const fs::path& dir) {
   const int rc = posix_spawnp(&pid, "gnuplot", &actions, nullptr, argv, environ);
   posix_spawn_file_actions_destroy(&actions);
   if (rc != 0) throw std::runtime_error("cannot run gnuplot (install Debian gnuplot-nox, see scripts/setup): " + std::string(std::strerror(rc)));
+  return pid;
+}
+
+// The exit status of a started gnuplot (-1 if it did not exit normally).
+int waitGnuplot(pid_t pid) {
   int status = 0;
   while (waitpid(pid, &status, 0) < 0)
     if (errno != EINTR) throw std::runtime_error("waiting for gnuplot: " + std::string(std::strerror(errno)));
   return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
 }
+
+std::string jobDirName(std::size_t i) { return "job" + std::to_string(i); }
 
 }  // namespace
 
@@ -99,20 +108,58 @@ std::string gnuplotQuote(const std::string& text) {
   return q + "'";
 }
 
-std::string runGnuplot(const GnuplotJob& job) {
+std::vector<std::string> runGnuplotJobs(const std::vector<GnuplotJob>& jobs, unsigned processes) {
+  if (jobs.empty()) return {};
+  if (processes == 0) processes = std::max(1u, std::thread::hardware_concurrency());
+  processes = std::min<unsigned>(processes, static_cast<unsigned>(jobs.size()));
   TempDir tmp;
-  for (const auto& [name, content] : job.files) {
-    if (name.empty() || name.find('/') != std::string::npos) throw std::invalid_argument("gnuplot data file name: " + name);
-    writeText(tmp.path() / name, content);
+  // Every job runs in its own directory, so its relative `plot.svg` and data file names
+  // cannot meet another job's. `reset` returns every plot setting to its default (it
+  // leaves terminal and output alone, which each job sets itself); `unset output`
+  // closes the job's SVG before the next one starts. Process p draws a contiguous
+  // share of the jobs.
+  std::vector<std::string> scripts(processes);
+  for (std::size_t i = 0; i < jobs.size(); ++i) {
+    const fs::path dir = tmp.path() / jobDirName(i);
+    fs::create_directory(dir);
+    for (const auto& [name, content] : jobs[i].files) {
+      if (name.empty() || name.find('/') != std::string::npos) throw std::invalid_argument("gnuplot data file name: " + name);
+      writeText(dir / name, content);
+    }
+    writeText(dir / "plot.gp", jobs[i].script);
+    scripts[i * processes / jobs.size()] += "cd " + gnuplotQuote(jobDirName(i)) + "\nreset\nload 'plot.gp'\nunset output\ncd '..'\n";
   }
-  writeText(tmp.path() / "plot.gp", job.script);
-  const int status = spawnGnuplot(tmp.path());
-  const std::string err = readText(tmp.path() / "gnuplot.err");
-  if (status != 0) throw std::runtime_error("gnuplot failed (status " + std::to_string(status) + "): " + firstLine(err));
-  const std::string svg = readText(tmp.path() / "plot.svg");
-  if (svg.rfind("<?xml", 0) != 0 || svg.find("</svg>") == std::string::npos)
-    throw std::runtime_error("gnuplot wrote no complete SVG" + (err.empty() ? std::string() : ": " + firstLine(err)));
-  return svg;
+  std::vector<pid_t> pids;
+  std::string startError;
+  for (unsigned p = 0; p < processes && startError.empty(); ++p) {
+    writeText(tmp.path() / ("all" + std::to_string(p) + ".gp"), scripts[p]);
+    try {
+      pids.push_back(startGnuplot(tmp.path(), "all" + std::to_string(p) + ".gp", "gnuplot" + std::to_string(p) + ".err"));
+    } catch (const std::exception& e) {
+      startError = e.what();   // the ones already started are waited for first
+    }
+  }
+  std::string failure;
+  for (std::size_t p = 0; p < pids.size(); ++p) {
+    const int status = waitGnuplot(pids[p]);
+    const std::string err = readText(tmp.path() / ("gnuplot" + std::to_string(p) + ".err"));
+    if (status != 0 && failure.empty())
+      failure = "gnuplot failed (status " + std::to_string(status) + "): " + firstLine(err);
+  }
+  if (!startError.empty()) throw std::runtime_error(startError);
+  if (!failure.empty()) throw std::runtime_error(failure);
+  std::vector<std::string> svgs;
+  for (std::size_t i = 0; i < jobs.size(); ++i) {
+    std::string svg = readText(tmp.path() / jobDirName(i) / "plot.svg");
+    if (svg.rfind("<?xml", 0) != 0 || svg.find("</svg>") == std::string::npos) {
+      const std::string err = readText(tmp.path() / ("gnuplot" + std::to_string(i * processes / jobs.size()) + ".err"));
+      throw std::runtime_error("gnuplot wrote no complete SVG" + (err.empty() ? std::string() : ": " + firstLine(err)));
+    }
+    svgs.push_back(std::move(svg));
+  }
+  return svgs;
 }
+
+std::string runGnuplot(const GnuplotJob& job) { return runGnuplotJobs({job}).front(); }
 
 }  // namespace footmbs::report

@@ -68,7 +68,7 @@ std::string why(bool logy) { return logy ? "NaN, ±Inf or <= 0 on the log axis" 
 
 }  // namespace
 
-std::string linePlotSvg(const PlotSpec& spec, std::vector<std::string>* notesOut) {
+GnuplotJob linePlotJob(const PlotSpec& spec, std::vector<std::string>* notesOut) {
   GnuplotJob job;
   std::vector<std::string> notes;
   std::string plot;
@@ -111,10 +111,10 @@ std::string linePlotSvg(const PlotSpec& spec, std::vector<std::string>* notesOut
   job.script += notesLabel(notes);
   job.script += plot.empty() ? noDataPlot() : plot + "\n";
   if (notesOut) *notesOut = notes;
-  return runGnuplot(job);
+  return job;
 }
 
-std::string barPlotSvg(const BarSpec& spec, std::vector<std::string>* notesOut) {
+GnuplotJob barPlotJob(const BarSpec& spec, std::vector<std::string>* notesOut) {
   if (spec.labels.size() != spec.values.size())
     throw std::invalid_argument("bar plot '" + spec.title + "': " + std::to_string(spec.labels.size()) + " labels but " +
                                 std::to_string(spec.values.size()) + " values");
@@ -163,8 +163,12 @@ std::string barPlotSvg(const BarSpec& spec, std::vector<std::string>* notesOut) 
     job.script += "plot 'bars.dat' using 1:2 with boxes lc rgb '#000000' notitle\n";
   }
   if (notesOut) *notesOut = notes;
-  return runGnuplot(job);
+  return job;
 }
+
+std::string linePlotSvg(const PlotSpec& spec, std::vector<std::string>* notes) { return runGnuplot(linePlotJob(spec, notes)); }
+
+std::string barPlotSvg(const BarSpec& spec, std::vector<std::string>* notes) { return runGnuplot(barPlotJob(spec, notes)); }
 
 std::vector<std::string> writeLinePlot(const PlotSpec& spec, const std::string& svgPath) {
   std::vector<std::string> notes;

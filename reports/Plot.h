@@ -10,6 +10,8 @@
 #include <string>
 #include <vector>
 
+#include "reports/Gnuplot.h"
+
 namespace footmbs::report {
 
 struct Series {
@@ -40,6 +42,11 @@ struct BarSpec {
 // length), std::runtime_error when gnuplot fails.
 std::string linePlotSvg(const PlotSpec& spec, std::vector<std::string>* notes = nullptr);
 std::string barPlotSvg(const BarSpec& spec, std::vector<std::string>* notes = nullptr);
+
+// The gnuplot jobs behind the two, for drawing many figures in one gnuplot process
+// (runGnuplotJobs); the SVG bytes are the same either way.
+GnuplotJob linePlotJob(const PlotSpec& spec, std::vector<std::string>* notes = nullptr);
+GnuplotJob barPlotJob(const BarSpec& spec, std::vector<std::string>* notes = nullptr);
 
 // The same, written to `svgPath` with writeFileAtomic. Return the notes.
 std::vector<std::string> writeLinePlot(const PlotSpec& spec, const std::string& svgPath);

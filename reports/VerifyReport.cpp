@@ -1,7 +1,12 @@
 #include "reports/VerifyReport.h"
 
+#include <algorithm>
+#include <atomic>
 #include <cmath>
+#include <exception>
+#include <future>
 #include <sstream>
+#include <thread>
 
 #include "generator/common/FileIO.h"
 #include "generator/model/ModelJson.h"
@@ -45,6 +50,25 @@ std::string figureName(const std::string& kind, const std::string& coord) {
 struct Figure {
   std::string file;
   std::string svg;
+};
+
+// The report's figures: the model drawing directly, the plots as gnuplot jobs that are
+// drawn together in one gnuplot process (its start-up costs more than a figure).
+struct FigureJobs {
+  std::vector<Figure> figures;          // svg empty for a plot until drawn
+  std::vector<std::size_t> plotIndex;   // figures[plotIndex[k]] is drawn by jobs[k]
+  std::vector<GnuplotJob> jobs;
+
+  void add(const std::string& file, GnuplotJob job) {
+    plotIndex.push_back(figures.size());
+    figures.push_back({file, ""});
+    jobs.push_back(std::move(job));
+  }
+  std::vector<Figure> draw() {
+    std::vector<std::string> svgs = runGnuplotJobs(jobs);
+    for (std::size_t k = 0; k < svgs.size(); ++k) figures[plotIndex[k]].svg = std::move(svgs[k]);
+    return std::move(figures);
+  }
 };
 
 Model embeddedModel(const Json& r) { return modelFromJson("results.json", r.at("model_compiled")); }
@@ -91,8 +115,8 @@ std::string agreementTable(const Json& cases, const Json& coords, bool simbody) 
 }  // namespace
 
 static std::vector<Figure> buildFigures(const Json& r, const Model& m) {
-  std::vector<Figure> figs;
-  figs.push_back({"model.svg", modelDrawingSvg(m)});
+  FigureJobs figs;
+  figs.figures.push_back({"model.svg", modelDrawingSvg(m)});
   const Json& stance = r["stance"];
   const bool simbody = r["engines"]["simbody"]["built"];
   if (stance["available"]) {
@@ -105,26 +129,26 @@ static std::vector<Figure> buildFigures(const Json& r, const Model& m) {
       curves.push_back({"CRBA/RNEA", {}, series(all["crba"])});
       if (simbody) curves.push_back({"Simbody", {}, series(all["simbody"])});
       if (stance["target_qddot"].contains(coord)) curves.push_back({"target spline q̈", {}, series(stance["target_qddot"][coord])});
-      figs.push_back({figureName("qddot", coord), linePlotSvg(stanceAccelerationPlot(coord, pct, curves))});
+      figs.add(figureName("qddot", coord), linePlotJob(stanceAccelerationPlot(coord, pct, curves)));
       std::vector<Series> split;
       for (const char* cs : {"gravity", "velocity", "torques", "grf", "tissue", "all"})
         split.push_back({cs, pct, series(stance["cases"][cs]["series"][coord]["aba"])});
-      figs.push_back({figureName("split", coord), linePlotSvg(loadComponentPlot(coord, split))});
+      figs.add(figureName("split", coord), linePlotJob(loadComponentPlot(coord, split)));
     }
   }
   const Json& sim = r["energy"]["simulation"];
   std::vector<Series> energies;
   for (auto e = sim["engines"].begin(); e != sim["engines"].end(); ++e)
     energies.push_back({"T + V, " + e.key(), series(sim["t"]), series(e.value()["energy"])});
-  figs.push_back({"fig-energy.svg", linePlotSvg(energyPlot(energies))});
+  figs.add("fig-energy.svg", linePlotJob(energyPlot(energies)));
   std::vector<std::string> joints;
   std::vector<double> D;
   for (const auto& h : r["lint"]["hinge_inertia"]) {
     joints.push_back(h["joint"]);
     D.push_back(val(h["D_min"]));
   }
-  figs.push_back({"fig-hinge.svg", barPlotSvg(hingeInertiaBars(joints, D))});
-  return figs;
+  figs.add("fig-hinge.svg", barPlotJob(hingeInertiaBars(joints, D)));
+  return figs.draw();
 }
 
 std::string verifyReportMarkdown(const Json& r) {
@@ -251,10 +275,43 @@ std::string verifyReportMarkdown(const Json& r) {
   return md.str();
 }
 
+// Every figure written at once: each atomic write ends in an fsync, and the file system
+// commits concurrent fsyncs together instead of one after the other. Returns when all
+// are written; the first failure (in figure order) is rethrown.
+static void writeFigures(const std::vector<Figure>& figs, const std::string& dir) {
+  std::vector<std::exception_ptr> errors(figs.size());
+  std::atomic<std::size_t> next{0};
+  const auto work = [&] {
+    for (std::size_t k; (k = next.fetch_add(1)) < figs.size();) {
+      try {
+        writeFileAtomic(dir + "/" + figs[k].file, figs[k].svg);
+      } catch (...) {
+        errors[k] = std::current_exception();
+      }
+    }
+  };
+  std::vector<std::thread> writers;
+  for (std::size_t t = 1; t < std::min<std::size_t>(figs.size(), 16); ++t) writers.emplace_back(work);
+  work();
+  for (std::thread& t : writers) t.join();
+  for (const std::exception_ptr& e : errors)
+    if (e) std::rethrow_exception(e);
+}
+
 void writeVerifyReport(const Json& r, const std::string& dir, const std::string& reportPath) {
+  // The Markdown text is composed while gnuplot draws the figures (it reads the
+  // results only); the report itself is written after its figures.
+  std::future<std::string> markdown = std::async(std::launch::async, [&r] { return verifyReportMarkdown(r); });
   const Model m = embeddedModel(r);
-  for (const Figure& f : buildFigures(r, m)) writeFileAtomic(dir + "/" + f.file, f.svg);
-  writeFileAtomic(reportPath.empty() ? dir + "/report.md" : reportPath, verifyReportMarkdown(r));
+  std::vector<Figure> figs;
+  try {
+    figs = buildFigures(r, m);
+  } catch (...) {
+    markdown.wait();
+    throw;
+  }
+  writeFigures(figs, dir);
+  writeFileAtomic(reportPath.empty() ? dir + "/report.md" : reportPath, markdown.get());
 }
 
 }  // namespace footmbs::report

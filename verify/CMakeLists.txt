@@ -11,5 +11,7 @@ add_library(fmbs_verify STATIC
   Isolation.cpp
   Verify.cpp
   Baseline.cpp
-  Balance.cpp)
-target_link_libraries(fmbs_verify PUBLIC fmbs_aba fmbs_simbody fmbs_loads fmbs_model)
+  Balance.cpp
+  Parallel.cpp)
+find_package(Threads REQUIRED)
+target_link_libraries(fmbs_verify PUBLIC fmbs_aba fmbs_simbody fmbs_loads fmbs_model Threads::Threads)

@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
+#include <memory>
 #include <random>
 #include <sstream>
 
@@ -10,6 +12,7 @@
 #include "verify/Energy.h"
 #include "verify/Isolation.h"
 #include "verify/Lint.h"
+#include "verify/Parallel.h"
 #include "verify/RandomStates.h"
 #include "verify/StanceCases.h"
 
@@ -86,6 +89,139 @@ Finding implausible(const Model& m, int coord, double peak, double at, const std
     f.fix = "check the load curve's units and magnitude";
   }
   return f;
+}
+
+// The stance load cases over every sample, in one engine set: agreement per case, the
+// decimated series for the plots, the energy comparison and the power balance.
+struct StanceRun {
+  std::vector<CaseRun> runs;
+  Json percents = Json::array();
+  Json target = Json::object();
+  Json energySeries = Json::object();
+  double maxEnergyRel[2] = {0, 0};   // T, V: simbody vs aba
+  double maxEnergyRelCrba[2] = {0, 0};
+  PowerBalance power;
+};
+
+void runStance(EngineSet& es, const loads::StanceLoads& loads, const Settings& st, StanceRun& sr) {
+  const Model& m = es.model();
+  DynamicsResult out[kEngines];
+  for (auto& o : out) o = aba::makeResult(es.abaModel());
+  const int every = decimation(st.samples);
+  for (int k = 0; k < st.samples; ++k) {
+    const double pct = st.samples == 1 ? 0.0 : 100.0 * k / (st.samples - 1);
+    const loads::Sample sample = loads::sample(loads, pct);
+    const bool keep = k % every == 0 || k == st.samples - 1;
+    if (keep) {
+      sr.percents.push_back(pct);
+      const Eigen::VectorXd t = targetQddot(m, sample);
+      for (int i = 0; i < m.nv; ++i) sr.target[coordinateName(m, i)].push_back(num(t[i]));
+    }
+    for (CaseRun& run : sr.runs) {
+      State s;
+      Loading l;
+      buildCase(m, sample, run.c, s, l);
+      es.run(s, l, out);
+      run.agreement.add(out, pct);
+      if (keep)
+        for (int i = 0; i < m.nv; ++i)
+          for (int e = 0; e < kEngines; ++e)
+            if (e != kSimbody || es.hasSimbody())
+              run.series[coordinateName(m, i)][engineName(e)].push_back(num(out[e].qddot[i]));
+      if (run.c == LoadCase::All) {
+        for (int e : {kCrba, kSimbody}) {
+          if (e == kSimbody && !es.hasSimbody()) continue;
+          double* dst = e == kSimbody ? sr.maxEnergyRel : sr.maxEnergyRelCrba;
+          const double dT = std::abs(out[e].kinetic_energy - out[kAba].kinetic_energy) /
+                            std::max(std::abs(out[kAba].kinetic_energy), 1e-12);
+          const double dV = std::abs(out[e].potential_energy - out[kAba].potential_energy) /
+                            std::max(std::abs(out[kAba].potential_energy), 1e-12);
+          dst[0] = std::max(dst[0], std::isfinite(dT) ? dT : INFINITY);
+          dst[1] = std::max(dst[1], std::isfinite(dV) ? dV : INFINITY);
+        }
+        if (keep)
+          for (int e = 0; e < kEngines; ++e)
+            if (e != kSimbody || es.hasSimbody()) {
+              sr.energySeries[engineName(e)]["T"].push_back(num(out[e].kinetic_energy));
+              sr.energySeries[engineName(e)]["V"].push_back(num(out[e].potential_energy));
+            }
+        // The power balance is a finite-difference check; a tenth of the samples is plenty.
+        if (k % (10 * every) == 0)
+          for (int e = 0; e < kEngines; ++e) {
+            if (e == kSimbody && !es.hasSimbody()) continue;
+            const double res = powerResidual(es, e, s, l, st.power_step, 1e-6);
+            if (!(res <= sr.power.max_rel_residual[e])) {
+              sr.power.max_rel_residual[e] = std::isfinite(res) ? res : INFINITY;
+              sr.power.worst_at[e] = pct;
+            }
+          }
+      }
+    }
+  }
+}
+
+// The random states, in one engine set.
+struct RandomRun {
+  Agreement agreement;
+  double eT = 0, eV = 0;   // T, V: simbody vs aba, relative
+};
+
+void runRandom(EngineSet& es, const Settings& st, RandomRun& rr) {
+  const Model& m = es.model();
+  DynamicsResult out[kEngines];
+  for (auto& o : out) o = aba::makeResult(es.abaModel());
+  std::mt19937_64 rng(st.seed);
+  for (int k = 0; k < st.random_states; ++k) {
+    State s;
+    Loading l;
+    randomStateAndLoading(m, rng, s, l);
+    es.run(s, l, out);
+    rr.agreement.add(out, k);
+    if (es.hasSimbody()) {
+      rr.eT = std::max(rr.eT, std::abs(out[kSimbody].kinetic_energy - out[kAba].kinetic_energy) /
+                                  std::max(std::abs(out[kAba].kinetic_energy), 1e-12));
+      rr.eV = std::max(rr.eV, std::abs(out[kSimbody].potential_energy - out[kAba].potential_energy) /
+                                  std::max(std::abs(out[kAba].potential_energy), 1e-12));
+    }
+  }
+}
+
+// One way of joining the thesis's helper segments: its faults, hinge inertias and
+// largest acceleration.
+// `ves` is the variant's engine set (null without loads).
+Json helperJoinMode(const std::string& mode, const Model& vm, EngineSet* ves, const loads::StanceLoads* loads,
+                    const Settings& st) {
+  LintResult vl = lintModel(vm, st);
+  Json codes = Json::array();
+  for (const Finding& f : vl.findings)
+    if (f.severity == Severity::Error) codes.push_back({{"code", f.code}, {"joint", f.joint}, {"body", f.body},
+                                                        {"message", f.message}, {"cause", f.cause}});
+  double peak = 0;
+  std::string peakJoint;
+  bool built = true;
+  bool agreeMode = true;
+  if (loads && ves) {
+    built = ves->hasSimbody();
+    DynamicsResult vo[kEngines];
+    for (auto& o : vo) o = aba::makeResult(ves->abaModel());
+    Agreement ag(vm, built);
+    for (int k = 0; k <= 100; ++k) {
+      State s;
+      Loading l;
+      buildCase(vm, loads::sample(*loads, k), LoadCase::All, s, l);
+      ves->run(s, l, vo);
+      ag.add(vo, k);
+    }
+    int coord = 0;
+    peak = ag.maxAbsAccel(&coord);
+    peakJoint = vm.nv ? coordinateName(vm, coord) : "";
+    agreeMode = ag.passes(st.tol_simbody, st.tol_crba);
+  }
+  Json hinge = Json::array();
+  for (const HingeRow& row : vl.hinge) hinge.push_back({{"joint", row.joint}, {"D_min", num(row.D_min)}, {"ratio", num(row.ratio)}});
+  return {{"mode", mode}, {"bodies", static_cast<int>(vm.bodies.size())},
+          {"max_abs_qddot", num(peak)}, {"at_joint", peakJoint}, {"simbody_built", built},
+          {"engines_agree", agreeMode}, {"faults", codes}, {"hinge_inertia", hinge}};
 }
 
 std::string verdictText(const Json& r) {
@@ -181,76 +317,48 @@ Json runVerification(const VerifyInput& in, const Settings& st) {
     findings.push_back(f);
   }
 
-  // 2. Stance load cases.
-  DynamicsResult out[kEngines];
-  for (auto& o : out) o = aba::makeResult(es.abaModel());
-  std::vector<CaseRun> runs;
-  for (int c = 0; c < kLoadCases; ++c) runs.push_back({static_cast<LoadCase>(c), Agreement(m, es.hasSimbody()), Json::object()});
-  Json percents = Json::array();
-  Json target = Json::object();
-  double maxEnergyRel[2] = {0, 0};   // T, V: simbody vs aba
-  double maxEnergyRelCrba[2] = {0, 0};
-  PowerBalance power;
-  const int every = decimation(st.samples);
-  bool haveLoads = in.loads != nullptr;
-  Json energySeries = Json::object();
+  // 2.-4. Stance cases, random states and the passive simulation are independent: each
+  // runs in its own engine set, side by side (verify/Parallel.h), and is merged below
+  // in a fixed order. The helper join modes (thesis anatomy only) join them.
+  const bool haveLoads = in.loads != nullptr;
+  StanceRun stance;
+  for (int c = 0; c < kLoadCases; ++c)
+    stance.runs.push_back({static_cast<LoadCase>(c), Agreement(m, es.hasSimbody()), Json::object()});
+  RandomRun random{Agreement(m, es.hasSimbody())};
+  State s0 = State::zero(m);
   if (haveLoads) {
-    for (int k = 0; k < st.samples; ++k) {
-      const double pct = st.samples == 1 ? 0.0 : 100.0 * k / (st.samples - 1);
-      const loads::Sample sample = loads::sample(*in.loads, pct);
-      const bool keep = k % every == 0 || k == st.samples - 1;
-      if (keep) {
-        percents.push_back(pct);
-        const Eigen::VectorXd t = targetQddot(m, sample);
-        for (int i = 0; i < m.nv; ++i) target[coordinateName(m, i)].push_back(num(t[i]));
-      }
-      for (CaseRun& run : runs) {
-        State s;
-        Loading l;
-        buildCase(m, sample, run.c, s, l);
-        es.run(s, l, out);
-        run.agreement.add(out, pct);
-        if (keep)
-          for (int i = 0; i < m.nv; ++i)
-            for (int e = 0; e < kEngines; ++e)
-              if (e != kSimbody || es.hasSimbody())
-                run.series[coordinateName(m, i)][engineName(e)].push_back(num(out[e].qddot[i]));
-        if (run.c == LoadCase::All) {
-          for (int e : {kCrba, kSimbody}) {
-            if (e == kSimbody && !es.hasSimbody()) continue;
-            double* dst = e == kSimbody ? maxEnergyRel : maxEnergyRelCrba;
-            const double dT = std::abs(out[e].kinetic_energy - out[kAba].kinetic_energy) /
-                              std::max(std::abs(out[kAba].kinetic_energy), 1e-12);
-            const double dV = std::abs(out[e].potential_energy - out[kAba].potential_energy) /
-                              std::max(std::abs(out[kAba].potential_energy), 1e-12);
-            dst[0] = std::max(dst[0], std::isfinite(dT) ? dT : INFINITY);
-            dst[1] = std::max(dst[1], std::isfinite(dV) ? dV : INFINITY);
-          }
-          if (keep)
-            for (int e = 0; e < kEngines; ++e)
-              if (e != kSimbody || es.hasSimbody()) {
-                energySeries[engineName(e)]["T"].push_back(num(out[e].kinetic_energy));
-                energySeries[engineName(e)]["V"].push_back(num(out[e].potential_energy));
-              }
-          // The power balance is a finite-difference check; a tenth of the samples is plenty.
-          if (k % (10 * every) == 0)
-            for (int e = 0; e < kEngines; ++e) {
-              if (e == kSimbody && !es.hasSimbody()) continue;
-              const double res = powerResidual(es, e, s, l, st.power_step, 1e-6);
-              if (!(res <= power.max_rel_residual[e])) {
-                power.max_rel_residual[e] = std::isfinite(res) ? res : INFINITY;
-                power.worst_at[e] = pct;
-              }
-            }
-        }
-      }
-    }
+    Loading unused;
+    buildCase(m, loads::sample(*in.loads, 0.0), LoadCase::Gravity, s0, unused);
   }
+  Json simulation;
+  bool simOk = true;
+  std::string simWhy;
+  std::vector<Json> modes(in.helper_variants.size());
+  {
+    // The engine sets are built here, one after the other, so that the threads only
+    // ever run engines, each its own.
+    EngineSet simEngines(m), randomEngines(m);
+    std::vector<std::unique_ptr<EngineSet>> modeEngines;
+    for (const auto& variant : in.helper_variants)
+      modeEngines.push_back(in.loads ? std::make_unique<EngineSet>(variant.second) : nullptr);
+    // Longest first: the simulation (with Simbody's reference integrator), the random
+    // states, the stance cases, then the join modes.
+    std::vector<std::function<void()>> tasks;
+    tasks.push_back([&] { simulation = passiveSimulation(simEngines, s0, st, &simOk, &simWhy); });
+    tasks.push_back([&] { runRandom(randomEngines, st, random); });
+    if (haveLoads) tasks.push_back([&] { runStance(es, *in.loads, st, stance); });
+    for (std::size_t i = 0; i < in.helper_variants.size(); ++i)
+      tasks.push_back([&, i] {
+        modes[i] = helperJoinMode(in.helper_variants[i].first, in.helper_variants[i].second, modeEngines[i].get(), in.loads, st);
+      });
+    runTasks(tasks, in.threads);
+  }
+  const std::vector<CaseRun>& runs = stance.runs;
   Json cases = Json::object();
   bool agree = es.hasSimbody();
   double worstRel = 0;
   std::string worstWhat = "none";
-  for (CaseRun& run : runs) {
+  for (const CaseRun& run : runs) {
     const bool pass = run.agreement.passes(st.tol_simbody, st.tol_crba);
     if (haveLoads) agree = agree && pass;
     cases[toString(run.c)] = {{"description", describe(run.c)},
@@ -267,8 +375,8 @@ Json runVerification(const VerifyInput& in, const Settings& st) {
       }
     }
   }
-  r["stance"] = {{"available", haveLoads}, {"percent", percents}, {"target_qddot", target}, {"cases", cases},
-                 {"energy", energySeries}};
+  r["stance"] = {{"available", haveLoads}, {"percent", stance.percents}, {"target_qddot", stance.target}, {"cases", cases},
+                 {"energy", stance.energySeries}};
 
   // Implausible accelerations, explained from the static findings.
   if (haveLoads) {
@@ -297,22 +405,7 @@ Json runVerification(const VerifyInput& in, const Settings& st) {
 
   // 3. Random states.
   {
-    Agreement ag(m, es.hasSimbody());
-    std::mt19937_64 rng(st.seed);
-    double eT = 0, eV = 0;
-    for (int k = 0; k < st.random_states; ++k) {
-      State s;
-      Loading l;
-      randomStateAndLoading(m, rng, s, l);
-      es.run(s, l, out);
-      ag.add(out, k);
-      if (es.hasSimbody()) {
-        eT = std::max(eT, std::abs(out[kSimbody].kinetic_energy - out[kAba].kinetic_energy) /
-                              std::max(std::abs(out[kAba].kinetic_energy), 1e-12));
-        eV = std::max(eV, std::abs(out[kSimbody].potential_energy - out[kAba].potential_energy) /
-                              std::max(std::abs(out[kAba].potential_energy), 1e-12));
-      }
-    }
+    const Agreement& ag = random.agreement;
     const bool pass = ag.passes(st.tol_simbody, st.tol_crba);
     agree = agree && pass;
     for (int e : {kSimbody, kCrba}) {
@@ -327,14 +420,16 @@ Json runVerification(const VerifyInput& in, const Settings& st) {
     r["random_states"] = {{"count", st.random_states},
                           {"pass", pass},
                           {"joints", ag.toJson(st.tol_simbody, st.tol_crba)},
-                          {"energy_rel_diff_simbody", {{"T", num(eT)}, {"V", num(eV)}}}};
+                          {"energy_rel_diff_simbody", {{"T", num(random.eT)}, {"V", num(random.eV)}}}};
   }
 
   // 4. Energy.
   {
     Json e = Json::object();
+    const double* maxEnergyRel = stance.maxEnergyRel;
+    const PowerBalance& power = stance.power;
     e["stance_energy_rel_diff"] = {{"simbody", {{"T", num(maxEnergyRel[0])}, {"V", num(maxEnergyRel[1])}}},
-                                   {"crba", {{"T", num(maxEnergyRelCrba[0])}, {"V", num(maxEnergyRelCrba[1])}}},
+                                   {"crba", {{"T", num(stance.maxEnergyRelCrba[0])}, {"V", num(stance.maxEnergyRelCrba[1])}}},
                                    {"tolerance", st.tol_energy}};
     Json pb = Json::object();
     for (int k = 0; k < kEngines; ++k)
@@ -342,21 +437,14 @@ Json runVerification(const VerifyInput& in, const Settings& st) {
         pb[engineName(k)] = {{"max_rel_residual", num(power.max_rel_residual[k])}, {"worst_at", power.worst_at[k]},
                              {"pass", power.max_rel_residual[k] <= st.power_rel}};
     e["power_balance"] = pb;
-    State s0 = State::zero(m);
-    if (haveLoads) {
-      Loading unused;
-      buildCase(m, loads::sample(*in.loads, 0.0), LoadCase::Gravity, s0, unused);
-    }
-    bool simOk = true;
-    std::string why;
-    e["simulation"] = passiveSimulation(es, s0, st, &simOk, &why);
+    e["simulation"] = simulation;
     e["simulation"]["pass"] = simOk;
     r["energy"] = e;
     const bool energyAgree = haveLoads ? (maxEnergyRel[0] <= st.tol_energy && maxEnergyRel[1] <= st.tol_energy) : true;
     if (!energyAgree) agree = false;
     if (!simOk) {
       Finding f{"simulation-energy-drift", Severity::Error, "", "", "gravity", "", "model"};
-      f.message = "the passive 1 s simulation fails: " + why;
+      f.message = "the passive 1 s simulation fails: " + simWhy;
       f.cause = "accelerations too large for the step, or an engine inconsistent with its own energy";
       f.fix = "see the hinge-inertia findings; a singular hinge makes the motion unbounded";
       findings.push_back(f);
@@ -388,48 +476,7 @@ Json runVerification(const VerifyInput& in, const Settings& st) {
   }
 
   // The thesis's helper segments, joined each possible way.
-  if (!in.helper_variants.empty()) {
-    Json modes = Json::array();
-    for (const auto& [mode, vm] : in.helper_variants) {
-      Settings quick = st;
-      LintResult vl = lintModel(vm, quick);
-      Json codes = Json::array();
-      for (const Finding& f : vl.findings)
-        if (f.severity == Severity::Error) codes.push_back({{"code", f.code}, {"joint", f.joint}, {"body", f.body},
-                                                            {"message", f.message}, {"cause", f.cause}});
-      double peak = 0;
-      std::string peakJoint;
-      bool built = true;
-      bool agreeMode = true;
-      if (in.loads) {
-        EngineSet ves(vm);
-        built = ves.hasSimbody();
-        DynamicsResult vo[kEngines];
-        for (auto& o : vo) o = aba::makeResult(ves.abaModel());
-        Agreement ag(vm, built);
-        for (int k = 0; k <= 100; ++k) {
-          State s;
-          Loading l;
-          buildCase(vm, loads::sample(*in.loads, k), LoadCase::All, s, l);
-          ves.run(s, l, vo);
-          ag.add(vo, k);
-        }
-        int coord = 0;
-        peak = ag.maxAbsAccel(&coord);
-        peakJoint = vm.nv ? coordinateName(vm, coord) : "";
-        agreeMode = ag.passes(st.tol_simbody, st.tol_crba);
-      }
-      modes.push_back({{"mode", mode}, {"bodies", static_cast<int>(vm.bodies.size())},
-                       {"max_abs_qddot", num(peak)}, {"at_joint", peakJoint}, {"simbody_built", built},
-                       {"engines_agree", agreeMode}, {"faults", codes},
-                       {"hinge_inertia", [&] {
-                          Json h = Json::array();
-                          for (const HingeRow& row : vl.hinge) h.push_back({{"joint", row.joint}, {"D_min", num(row.D_min)}, {"ratio", num(row.ratio)}});
-                          return h;
-                        }()}});
-    }
-    r["helper_join_modes"] = modes;
-  }
+  if (!in.helper_variants.empty()) r["helper_join_modes"] = modes;
 
   sortFindings(findings);
   Json jf = Json::array();

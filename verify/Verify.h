@@ -24,6 +24,9 @@ struct VerifyInput {
   // For anatomies with the thesis's helper segments: the same anatomy compiled with
   // each way of joining them, examined one by one.
   std::vector<std::pair<std::string, Model>> helper_variants;
+  // Threads for the independent parts of the run (0: one per core). The results do not
+  // depend on it (tests/verify check that), so it is not a recorded setting.
+  unsigned threads = 0;
 };
 
 // Runs every check. The returned document is deterministic for given inputs and settings.

@@ -129,3 +129,48 @@ TEST_CASE("hinge inertia bars: heights are log10 of the values; zero is marked, 
   CHECK(svg.find("<text>0</text>") != std::string::npos);
   CHECK_THROWS_AS(barPlotSvg(hingeInertiaBars({"TC"}, {})), std::invalid_argument);
 }
+
+TEST_CASE("many plots through shared gnuplot processes: the same bytes as one process per plot") {
+  // The report draws all its figures in one gnuplot process per core; settings of one
+  // figure (log axis, labels, tics, notes) must not leak into the next, whatever the
+  // share of jobs each process gets.
+  PlotSpec logPlot = twoSeries();
+  logPlot.logy = true;
+  logPlot.series[1].y[2] = std::nan("");
+  const BarSpec bars = hingeInertiaBars({"TC", "TCN", "MP"}, {1e-17, 0, 2e-6});
+  PlotSpec empty = twoSeries();
+  empty.series = {{"empty", {}, {}}};
+  const std::vector<GnuplotJob> jobs = {linePlotJob(logPlot), barPlotJob(bars), linePlotJob(twoSeries()),
+                                        linePlotJob(empty), barPlotJob(hingeInertiaBars({"5T"}, {3e-5}))};
+  std::vector<std::string> alone;
+  for (const GnuplotJob& j : jobs) alone.push_back(runGnuplot(j));
+  // Every SVG differs from the others: a job that drew its neighbour's figure shows.
+  for (std::size_t i = 0; i < alone.size(); ++i)
+    for (std::size_t k = i + 1; k < alone.size(); ++k) CHECK(alone[i] != alone[k]);
+  for (unsigned processes : {1u, 2u, 3u, 5u, 9u, 0u}) {
+    INFO("processes " << processes);
+    const std::vector<std::string> together = runGnuplotJobs(jobs, processes);
+    REQUIRE(together.size() == jobs.size());
+    for (std::size_t i = 0; i < jobs.size(); ++i) {
+      INFO("job " << i);
+      CHECK(together[i] == alone[i]);
+    }
+  }
+  CHECK(runGnuplotJobs({}).empty());
+}
+
+TEST_CASE("a failing job among many is reported with gnuplot's message") {
+  GnuplotJob bad = linePlotJob(twoSeries());
+  bad.script += "plot 'no-such-file.dat'\n";
+  const std::vector<GnuplotJob> jobs = {linePlotJob(twoSeries()), bad, linePlotJob(twoSeries())};
+  for (unsigned processes : {1u, 3u}) {
+    INFO("processes " << processes);
+    try {
+      runGnuplotJobs(jobs, processes);
+      FAIL("no error");
+    } catch (const std::runtime_error& e) {
+      CHECK(std::string(e.what()).find("gnuplot failed") != std::string::npos);
+      CHECK(std::string(e.what()).find("No data in plot") != std::string::npos);
+    }
+  }
+}

@@ -1,5 +1,7 @@
 #pragma once
 // Runs `footmbs verify` on a scratch copy of an input and reads its results.json back.
+#include <filesystem>
+#include <map>
 #include <string>
 
 #include "generator/common/Json.h"
@@ -25,6 +27,13 @@ inline VerifyRun runVerify(const std::string& input, const std::string& tag, con
 }
 
 inline const char* kQuick = "--samples 101 --random-states 300";
+
+// Every file of a verify output directory, by name: a run's complete output.
+inline std::map<std::string, std::string> outputFiles(const std::string& dir) {
+  std::map<std::string, std::string> files;
+  for (const auto& e : std::filesystem::directory_iterator(dir)) files[e.path().filename().string()] = slurp(e.path().string());
+  return files;
+}
 
 // Findings of one code, as JSON objects.
 inline std::vector<Json> findingsOf(const Json& results, const std::string& code) {

@@ -50,6 +50,29 @@ TEST_CASE("the same verification twice gives byte-identical results and report")
   CHECK(slurp(a.dir + "/fig-qddot-MP.svg") == slurp(b.dir + "/fig-qddot-MP.svg"));
 }
 
+TEST_CASE("the number of threads changes no byte of the output") {
+  // Stance cases, random states and the passive simulation run side by side, each in
+  // its own engines, and are merged in a fixed order; the gnuplot figures are drawn by
+  // several processes. None of it may show in the results.
+  const VerifyRun one = runVerify("anatomy/scott-winter-1993.json", "threads-1", std::string(kQuick) + " --threads 1");
+  REQUIRE(one.cli.status == 0);
+  const auto expected = outputFiles(one.dir);
+  CHECK(expected.size() == 2 + 1 + 2 * 8 + 2);   // results, report, model drawing, 2 per joint, energy, hinge
+  for (const char* threads : {"2", "3", "8"}) {
+    const VerifyRun r = runVerify("anatomy/scott-winter-1993.json", std::string("threads-") + threads,
+                                  std::string(kQuick) + " --threads " + threads);
+    INFO("threads " << threads);
+    REQUIRE(r.cli.status == 0);
+    const auto files = outputFiles(r.dir);
+    REQUIRE(files.size() == expected.size());
+    for (const auto& [name, bytes] : expected) {
+      INFO(name);
+      CHECK(files.count(name) == 1);
+      CHECK((files.count(name) && files.at(name) == bytes));
+    }
+  }
+}
+
 TEST_CASE("results.json records every setting and the input hashes") {
   const VerifyRun r = runVerify("anatomy/scott-winter-1993.json", "settings", "--samples 11 --random-states 7 --seed 42 --accel-bound 5000");
   REQUIRE(r.cli.status == 0);

@@ -93,3 +93,19 @@ TEST_CASE("thesis variant: every way of joining the helpers is examined, and onl
   // report shows their hinge inertias.
   CHECK(modes["own-axis"]["hinge_inertia"].size() == 13);
 }
+
+TEST_CASE("thesis variant: faults, join modes and report are the same on one thread as on several") {
+  // The four join modes run as tasks of their own beside the main checks.
+  const VerifyRun one = runVerify("anatomy/variants/thesis-2006.json", "thesis-threads-1", std::string(kQuick) + " --threads 1");
+  const VerifyRun many = runVerify("anatomy/variants/thesis-2006.json", "thesis-threads-3", std::string(kQuick) + " --threads 3");
+  REQUIRE(one.cli.status == 1);
+  REQUIRE(many.cli.status == 1);
+  REQUIRE(one.results["helper_join_modes"].size() == 4);
+  CHECK(one.results == many.results);
+  const auto a = outputFiles(one.dir), b = outputFiles(many.dir);
+  REQUIRE(a.size() == b.size());
+  for (const auto& [name, bytes] : a) {
+    INFO(name);
+    CHECK((b.count(name) && b.at(name) == bytes));
+  }
+}
