@@ -4,7 +4,9 @@ target_link_libraries(fmbs_loading PUBLIC fmbs_model)
 # aba/ and simbody/ add their libraries here.
 
 # Our own ABA, CRBA and RNEA (Featherstone). Simbody-free, so full Release flags apply;
-# -O3 but no -march: the CI machine may differ.
+# -O3 but no -march: the CI machine may differ. aba::forwardDynamics picks an AVX2 + FMA
+# variant at load time where the CPU has it (targets/aba/Aba.cpp); -ffp-contract=fast lets
+# that variant fuse multiply-adds (ISO C++ mode turns contraction off by default).
 add_library(fmbs_aba STATIC
   aba/AbaModel.cpp
   aba/Kinematics.cpp
@@ -14,7 +16,7 @@ add_library(fmbs_aba STATIC
   aba/Energy.cpp
   aba/Stations.cpp)
 target_link_libraries(fmbs_aba PUBLIC fmbs_loading)
-target_compile_options(fmbs_aba PRIVATE $<$<CONFIG:Release>:-O3>)
+target_compile_options(fmbs_aba PRIVATE $<$<CONFIG:Release>:-O3> -ffp-contract=fast)
 
 # The Simbody engine. Debian's Simbody is built without NDEBUG and one of its headers
 # changes layout with it, so everything that includes Simbody is compiled with

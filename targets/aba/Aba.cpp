@@ -37,6 +37,9 @@ void sizeResult(const AbaModel& model, DynamicsResult& out) {
     out = makeResult(model);
 }
 
+// A revolute leaf's articulated inertia is its rigid one: pass 2 takes a shorter route.
+bool usesRigidLeafStep(const EngineBody& eb) { return eb.leaf && eb.type == Mobility::Revolute && !eb.degenerate; }
+
 // Pass 1, after kinematics(): rigid-body inertias and bias forces. Returns the bodies'
 // kinetic energy, since I v is at hand.
 double articulatedInit(const AbaModel& model, AbaData& data) {
@@ -45,14 +48,40 @@ double articulatedInit(const AbaModel& model, AbaData& data) {
   for (int i = 0; i < model.size(); ++i) {
     BodyScratch& d = data.body[i];
     const RigidInertia& I = model.bodies()[i].I;
-    d.IA = I.toInertia();
+    if (!usesRigidLeafStep(model.bodies()[i])) d.IA.setRigid(I);  // else pass 2 reads I itself
     I.apply(d.w, d.v, n, f);
-    twiceT += d.w.dot(n) + d.v.dot(f);
+    twiceT += dot(d.w, n) + dot(d.v, f);
     crossForce(d.w, d.v, n, f, d.pn, d.pf);
-    d.pn -= d.xn;
-    d.pf -= d.xf;
+    d.pn = minus(d.pn, d.xn);
+    d.pf = minus(d.pf, d.xf);
   }
   return 0.5 * twiceT;
+}
+
+// Pass 2 for a leaf, IA = I = (m, h, Io): U = I e_z = [Io e_z; e_z x h], D = Io_22.
+void leafInward(const EngineBody& eb, AbaData& data, BodyScratch& d) {
+  const RigidInertia& I = eb.I;
+  const double hx = I.h[0], hy = I.h[1], hz = I.h[2], m = I.m;
+  d.Un = Vec3(I.Io(0, 2), I.Io(1, 2), I.Io(2, 2));
+  d.Uf = Vec3(-hy, hx, 0);
+  d.D = I.Io(2, 2);
+  d.u = d.tau - d.pn[2];
+  d.Dinv = 1.0 / d.D;
+  if (eb.parent < 0) return;
+  // I c = [Io cw + h x cv; m cv - h x cw] with c = (c0, c1, 0; c3, c4, 0).
+  const double c0 = d.cw[0], c1 = d.cw[1], c3 = d.cv[0], c4 = d.cv[1];
+  const Vec3 n(I.Io(0, 0) * c0 + I.Io(0, 1) * c1 - hz * c4, I.Io(1, 0) * c0 + I.Io(1, 1) * c1 + hz * c3,
+               I.Io(2, 0) * c0 + I.Io(2, 1) * c1 + hx * c4 - hy * c3);
+  const Vec3 f(m * c3 + hz * c1, m * c4 - hz * c0, hy * c0 - hx * c1);
+  const double Uc = (d.Un[0] * c0 + d.Un[1] * c1 + d.Uf[0] * c3 + d.Uf[1] * c4 - d.u) * d.Dinv;
+  const Vec3 pan(d.pn[0] + n[0] - Uc * d.Un[0], d.pn[1] + n[1] - Uc * d.Un[1], d.pn[2] + n[2] - Uc * d.Un[2]);
+  const Vec3 paf(d.pf[0] + f[0] - Uc * d.Uf[0], d.pf[1] + f[1] - Uc * d.Uf[1], d.pf[2] + f[2]);
+  BodyScratch& p = data.body[eb.parent];
+  addProjectedRigidInertia(d.X, I, d.Un, d.Uf, d.Dinv, p.IA);
+  Vec3 tn, tf;
+  d.X.applyTransposeForce(pan, paf, tn, tf);
+  p.pn = plus(p.pn, tn);
+  p.pf = plus(p.pf, tf);
 }
 
 // Pass 2.
@@ -62,31 +91,41 @@ void articulatedInward(const AbaModel& model, AbaData& data) {
     const EngineBody& eb = bodies[i];
     BodyScratch& d = data.body[i];
     if (eb.type == Mobility::Free) continue;  // a root: solved in pass 3
+    if (usesRigidLeafStep(eb)) {
+      leafInward(eb, data, d);
+      continue;
+    }
+    const Inertia& IA = d.IA;
     if (eb.degenerate) {
       d.Un.setZero();
       d.Uf.setZero();
       d.D = 0;
       d.u = d.tau;
     } else {
-      d.Un = d.IA.A.col(2);
-      d.Uf = d.IA.H.row(2).transpose();   // column 2 of H^T
-      d.D = d.IA.A(2, 2);
+      d.Un = Vec3(IA.A[2], IA.A[4], IA.A[5]);
+      d.Uf = Vec3(IA.H[6], IA.H[7], IA.H[8]);  // column 2 of H^T
+      d.D = IA.A[5];
       d.u = d.tau - d.pn.z();
     }
     d.Dinv = 1.0 / d.D;  // D = 0 (massless tip, zero axis) gives Inf/NaN on purpose
     if (eb.parent < 0) continue;  // the base absorbs whatever reaches it
-    // pa = pA + Ia c + U D^-1 u, with Ia c = IA c - U D^-1 (U^T c).
-    Vec3 an, af;
-    d.IA.apply(d.cw, d.cv, an, af);
-    const double Uc = (d.Un.dot(d.cw) + d.Uf.dot(d.cv) - d.u) * d.Dinv;
-    const Vec3 pan = d.pn + an - Uc * d.Un;
-    const Vec3 paf = d.pf + af - Uc * d.Uf;
+    // pa = pA + Ia c + U D^-1 u, with Ia c = IA c - U D^-1 (U^T c). c's z entries are
+    // zero (c = v x e_z q'), so only columns 0 and 1 of IA enter.
+    const double c0 = d.cw.x(), c1 = d.cw.y(), c3 = d.cv.x(), c4 = d.cv.y();
+    const double Uc = (d.Un.x() * c0 + d.Un.y() * c1 + d.Uf.x() * c3 + d.Uf.y() * c4 - d.u) * d.Dinv;
+    Vec3 pan, paf;
+    #pragma GCC unroll 9
+    for (int k = 0; k < 3; ++k) {
+      pan[k] = d.pn[k] + IA.a(k, 0) * c0 + IA.a(k, 1) * c1 + IA.h(k, 0) * c3 + IA.h(k, 1) * c4 - Uc * d.Un[k];
+      paf[k] = d.pf[k] + IA.h(0, k) * c0 + IA.h(1, k) * c1 + IA.m(k, 0) * c3 + IA.m(k, 1) * c4 - Uc * d.Uf[k];
+    }
     BodyScratch& p = data.body[eb.parent];
-    addProjectedInertia(d.X, d.IA, d.Un, d.Uf, d.Dinv, p.IA);
+    if (eb.degenerate) addTransformedInertia(d.X, IA, p.IA);  // S = 0: nothing projected out
+    else addProjectedInertia(d.X, IA, d.Dinv, p.IA);
     Vec3 tn, tf;
     d.X.applyTransposeForce(pan, paf, tn, tf);
-    p.pn += tn;
-    p.pf += tf;
+    p.pn = plus(p.pn, tn);
+    p.pf = plus(p.pf, tf);
   }
 }
 
@@ -97,8 +136,7 @@ void articulatedOutward(const AbaModel& model, AbaData& data, const Vec3& gravit
     const EngineBody& eb = bodies[i];
     BodyScratch& d = data.body[i];
     if (eb.type == Mobility::Free) {
-      Eigen::Matrix<double, 6, 6> IA;
-      IA << d.IA.A, d.IA.H, d.IA.H.transpose(), d.IA.M;
+      const Eigen::Matrix<double, 6, 6> IA = d.IA.matrix();
       Eigen::Matrix<double, 6, 1> p;
       p << d.pn, d.pf;
       const Eigen::LDLT<Eigen::Matrix<double, 6, 6>> ldlt(IA);
@@ -118,21 +156,31 @@ void articulatedOutward(const AbaModel& model, AbaData& data, const Vec3& gravit
     const Vec3& paw = eb.parent < 0 ? data.base_aw : data.body[eb.parent].aw;
     const Vec3& pav = eb.parent < 0 ? data.base_av : data.body[eb.parent].av;
     d.X.applyMotion(paw, pav, d.aw, d.av);
-    d.aw += d.cw;
-    d.av += d.cv;
-    d.qdd = (d.u - d.Un.dot(d.aw) - d.Uf.dot(d.av)) * d.Dinv;
+    d.aw = plus(d.aw, d.cw);
+    d.av = plus(d.av, d.cv);
+    d.qdd = (d.u - dot(d.Un, d.aw) - dot(d.Uf, d.av)) * d.Dinv;
     if (!eb.degenerate) d.aw.z() += d.qdd;
     out.qddot[eb.vi] = d.qdd;
     out.hinge_inertia[eb.joint] = d.D;
   }
 }
 
-}  // namespace
+// The whole computation after the input checks, compiled twice when GCC targets x86-64:
+// for the baseline instruction set and for x86-64-v3 (AVX2 + FMA), picked once at load
+// time by the CPU (an ifunc). flatten inlines every pass into each variant, so no
+// function compiled for one instruction set is shared with code compiled for the other.
+// Why: the passes are chains of scalar multiply-adds; with three-operand AVX and fused
+// multiply-add the same arithmetic takes about half the instructions (docs/performance.md).
+// FMA rounds a*b+c once instead of twice, so the two variants may differ in the last bit;
+// on one machine the result is always the same.
+#if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__) && !defined(FOOTMBS_NO_CLONES)
+#define FOOTMBS_CPU_VARIANTS __attribute__((target_clones("arch=x86-64-v3", "default"), flatten))
+#else
+#define FOOTMBS_CPU_VARIANTS
+#endif
 
-void forwardDynamics(const AbaModel& model, AbaData& data, const State& state, const Loading& loading,
-                     DynamicsResult& out) {
-  checkInputs(model, state, &loading);
-  sizeResult(model, out);
+FOOTMBS_CPU_VARIANTS void articulatedBodyAlgorithm(const AbaModel& model, AbaData& data, const State& state,
+                                                   const Loading& loading, DynamicsResult& out) {
   kinematics(model, data, state, &loading.base_motion);
   gatherLoads(model, data, state, loading, true);
   baseAcceleration(data, loading);
@@ -141,6 +189,15 @@ void forwardDynamics(const AbaModel& model, AbaData& data, const State& state, c
   articulatedOutward(model, data, loading.gravity_G, out);
   out.kinetic_energy = T + baseKinetic(model, data);
   out.potential_energy = potentialFromKinematics(model, data, state, loading);
+}
+
+}  // namespace
+
+void forwardDynamics(const AbaModel& model, AbaData& data, const State& state, const Loading& loading,
+                     DynamicsResult& out) {
+  checkInputs(model, state, &loading);
+  sizeResult(model, out);
+  articulatedBodyAlgorithm(model, data, state, loading, out);
 }
 
 }  // namespace footmbs::aba

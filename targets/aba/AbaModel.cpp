@@ -79,6 +79,7 @@ AbaModel::AbaModel(const Model& model) : model_(model) {
       eb.r = r;
     }
     eb.I = I_B.expressedInParent(R_BE.transpose(), Vec3::Zero());
+    if (eb.parent >= 0) bodies_[eb.parent].leaf = false;
     placement_[b] = {static_cast<int>(bodies_.size()), R_BE.transpose(), Vec3::Zero()};
     bodies_.push_back(eb);
   }
@@ -92,6 +93,9 @@ AbaModel::AbaModel(const Model& model) : model_(model) {
 AbaData::AbaData(const AbaModel& model)
     : body(model.size()),
       base_w(Vec3::Zero()), base_v(Vec3::Zero()), base_aw(Vec3::Zero()), base_av(Vec3::Zero()),
+      angle(Eigen::VectorXd::Zero(model.size())),
+      sin_angle(Eigen::VectorXd::Zero(model.size())),
+      cos_angle(Eigen::VectorXd::Ones(model.size())),
       M(model.model().nv, model.model().nv),
       h(model.model().nv),
       rhs(model.model().nv),

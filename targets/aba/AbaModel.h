@@ -21,7 +21,7 @@
 #include <vector>
 
 #include "generator/model/Model.h"
-#include "targets/aba/Spatial.h"
+#include "targets/aba/SpatialInertia.h"
 
 namespace footmbs::aba {
 
@@ -31,6 +31,7 @@ struct EngineBody {
   int parent = -1;              // engine index, or -1 for the base F0
   Mobility type = Mobility::Revolute;
   bool degenerate = false;      // zero axis: S = 0, so D = 0 and q'' is not finite
+  bool leaf = true;             // no engine body below: its articulated inertia is its rigid one
   int joint = -1;               // Model joint index
   int qi = 0, vi = 0;           // offsets into q, v
   double stiffness = 0, damping = 0, q_rest = 0;
@@ -81,7 +82,6 @@ class AbaModel {
 
 // Per-body scratch of all three algorithms.
 struct BodyScratch {
-  double sin_q = 0, cos_q = 1;  // of the joint angle
   Transform X;                  // X_{i <- parent}
   Mat3 R_GE;                    // orientation in G
   Vec3 p_GoEo_G;                // origin in G
@@ -103,6 +103,9 @@ class AbaData {
   std::vector<BodyScratch> body;
   // The base F0 at this instant: velocity and apparent acceleration in F0 (= G axes).
   Vec3 base_w, base_v, base_aw, base_av;
+  Mat3 base_R = Mat3::Identity();  // R_GF0, constant: F0 has G's axes
+  // Joint angles (0 for free roots) and their sines and cosines, one per engine body.
+  Eigen::VectorXd angle, sin_angle, cos_angle;
   Eigen::MatrixXd M;      // CRBA scratch
   Eigen::VectorXd h, rhs;
   Eigen::LLT<Eigen::MatrixXd> llt;

@@ -43,7 +43,7 @@ void massMatrix(const AbaModel& model, AbaData& data, const State& state, Eigen:
   const int nv = model.model().nv;
   if (M.rows() != nv || M.cols() != nv) M.resize(nv, nv);
   M.setZero();
-  for (int i = 0; i < n; ++i) data.body[i].IA = bodies[i].I.toInertia();
+  for (int i = 0; i < n; ++i) data.body[i].IA.setRigid(bodies[i].I);
   for (int i = n - 1; i >= 0; --i)
     if (bodies[i].parent >= 0) addTransformedInertia(data.body[i].X, data.body[i].IA, data.body[bodies[i].parent].IA);
   for (int i = 0; i < n; ++i) {

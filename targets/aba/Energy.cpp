@@ -3,42 +3,6 @@
 
 namespace footmbs::aba {
 
-double baseKinetic(const AbaModel& model, const AbaData& data) {
-  Vec3 n, f;
-  model.baseInertia().apply(data.base_w, data.base_v, n, f);
-  return 0.5 * (data.base_w.dot(n) + data.base_v.dot(f));
-}
-
-double kineticFromKinematics(const AbaModel& model, const AbaData& data) {
-  double T = 0;
-  Vec3 n, f;
-  for (int i = 0; i < model.size(); ++i) {
-    const BodyScratch& d = data.body[i];
-    model.bodies()[i].I.apply(d.w, d.v, n, f);
-    T += d.w.dot(n) + d.v.dot(f);
-  }
-  return 0.5 * T + baseKinetic(model, data);
-}
-
-double potentialFromKinematics(const AbaModel& model, const AbaData& data, const State& state, const Loading& loading) {
-  const Vec3& g = loading.gravity_G;
-  // m p_GoBcm_G = m p_GoEo_G + R_GE h, with h = m c the first moment in E.
-  const RigidInertia& base = model.baseInertia();
-  double V = -g.dot(base.m * model.baseOrigin() + base.h);
-  for (int i = 0; i < model.size(); ++i) {
-    const BodyScratch& d = data.body[i];
-    const RigidInertia& I = model.bodies()[i].I;
-    V -= g.dot(I.m * d.p_GoEo_G + d.R_GE * I.h);
-  }
-  if (loading.joint_springs)
-    for (const EngineBody& eb : model.bodies())
-      if (eb.type == Mobility::Revolute) {
-        const double dq = state.q[eb.qi] - eb.q_rest;
-        V += 0.5 * eb.stiffness * dq * dq;
-      }
-  return V;
-}
-
 double kineticEnergy(const AbaModel& model, AbaData& data, const State& state) {
   checkInputs(model, state, nullptr);
   kinematics(model, data, state, nullptr);
