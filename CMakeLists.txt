@@ -17,6 +17,15 @@ option(FOOTMBS_BENCH "Build the benchmarks" ON)
 if(FOOTMBS_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
+  # The ABA's per-CPU variants inline every pass into one function twice
+  # (targets/aba/Aba.cpp); instrumented, that one function takes GCC many minutes. The
+  # sanitizers check the same source through the plain variant.
+  add_compile_definitions(FOOTMBS_NO_CLONES)
+  # GCC's variable-location tracking, with the sanitizers' instrumentation, costs minutes
+  # on the ABA's long straight-line kernels; line numbers in the reports stay.
+  if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+    add_compile_options(-fno-var-tracking-assignments)
+  endif()
 endif()
 
 # Aggregates of findings are initialised partially on purpose (the rest default).

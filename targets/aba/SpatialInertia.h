@@ -21,9 +21,8 @@
 namespace footmbs::aba {
 
 // Index of entry (i, j) of a symmetric 3x3 in its packed upper triangle 00 01 02 11 12 22.
-constexpr int sym(int i, int j) {
-  return i > j ? sym(j, i) : (i == 0 ? j : i == 1 ? 2 + j : 5);
-}
+inline constexpr int kSym[3][3] = {{0, 1, 2}, {1, 3, 4}, {2, 4, 5}};
+constexpr int sym(int i, int j) { return kSym[i][j]; }
 
 struct Inertia {
   double A[6] = {};  // angular-angular, packed
