@@ -58,6 +58,14 @@ double articulatedInit(const AbaModel& model, AbaData& data) {
   return 0.5 * twiceT;
 }
 
+// pA_parent += X^T pa.
+void addBiasToParent(const Transform& X, const Vec3& pan, const Vec3& paf, BodyScratch& parent) {
+  Vec3 tn, tf;
+  X.applyTransposeForce(pan, paf, tn, tf);
+  parent.pn = plus(parent.pn, tn);
+  parent.pf = plus(parent.pf, tf);
+}
+
 // Pass 2 for a leaf, IA = I = (m, h, Io): U = I e_z = [Io e_z; e_z x h], D = Io_22.
 void leafInward(const EngineBody& eb, AbaData& data, BodyScratch& d) {
   const RigidInertia& I = eb.I;
@@ -78,10 +86,7 @@ void leafInward(const EngineBody& eb, AbaData& data, BodyScratch& d) {
   const Vec3 paf(d.pf[0] + f[0] - Uc * d.Uf[0], d.pf[1] + f[1] - Uc * d.Uf[1], d.pf[2] + f[2]);
   BodyScratch& p = data.body[eb.parent];
   addProjectedRigidInertia(d.X, I, d.Un, d.Uf, d.Dinv, p.IA);
-  Vec3 tn, tf;
-  d.X.applyTransposeForce(pan, paf, tn, tf);
-  p.pn = plus(p.pn, tn);
-  p.pf = plus(p.pf, tf);
+  addBiasToParent(d.X, pan, paf, p);
 }
 
 // Pass 2.
@@ -122,10 +127,7 @@ void articulatedInward(const AbaModel& model, AbaData& data) {
     BodyScratch& p = data.body[eb.parent];
     if (eb.degenerate) addTransformedInertia(d.X, IA, p.IA);  // S = 0: nothing projected out
     else addProjectedInertia(d.X, IA, d.Dinv, p.IA);
-    Vec3 tn, tf;
-    d.X.applyTransposeForce(pan, paf, tn, tf);
-    p.pn = plus(p.pn, tn);
-    p.pf = plus(p.pf, tf);
+    addBiasToParent(d.X, pan, paf, p);
   }
 }
 

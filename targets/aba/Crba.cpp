@@ -83,7 +83,7 @@ void crbaForwardDynamics(const AbaModel& model, AbaData& data, const State& stat
   if (data.llt.info() == Eigen::Success) out.qddot = data.llt.solve(data.rhs);
   else out.qddot.setConstant(std::numeric_limits<double>::quiet_NaN());
   out.hinge_inertia.setConstant(std::numeric_limits<double>::quiet_NaN());
-  kinematics(model, data, state, &loading.base_motion);
+  // biasForces() left the kinematics of this state and base motion in data.
   out.kinetic_energy = kineticFromKinematics(model, data);
   out.potential_energy = potentialFromKinematics(model, data, state, loading);
 }

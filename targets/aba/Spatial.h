@@ -37,12 +37,6 @@ inline Vec3 transposeTimes(const Mat3& E, const Vec3& x) {
               E(0, 2) * x[0] + E(1, 2) * x[1] + E(2, 2) * x[2]);
 }
 
-// m x_m s  (Featherstone's crm): derivative of a motion vector s moving with velocity m.
-inline void crossMotion(const Vec3& w, const Vec3& v, const Vec3& sw, const Vec3& sv, Vec3& ow, Vec3& ov) {
-  ow = cross(w, sw);
-  ov = plus(cross(w, sv), cross(v, sw));
-}
-
 // m x_f f  (Featherstone's crf).
 inline void crossForce(const Vec3& w, const Vec3& v, const Vec3& fn, const Vec3& ff, Vec3& on, Vec3& of) {
   on = plus(cross(w, fn), cross(v, ff));

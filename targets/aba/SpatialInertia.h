@@ -33,7 +33,6 @@ struct Inertia {
   double h(int i, int j) const { return H[3 * i + j]; }
   double m(int i, int j) const { return M[sym(i, j)]; }
 
-  void setZero() { *this = Inertia{}; }
   // A rigid body about its frame's origin: A = Io, H = h x (so that H v = h x v), M = m 1.
   void setRigid(const RigidInertia& I) {
     A[0] = I.Io(0, 0), A[1] = I.Io(0, 1), A[2] = I.Io(0, 2), A[3] = I.Io(1, 1), A[4] = I.Io(1, 2), A[5] = I.Io(2, 2);
