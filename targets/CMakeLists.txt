@@ -9,6 +9,7 @@ target_link_libraries(fmbs_loading PUBLIC fmbs_model)
 # that variant fuse multiply-adds (ISO C++ mode turns contraction off by default).
 add_library(fmbs_aba STATIC
   aba/AbaModel.cpp
+  aba/LeafProjection.cpp
   aba/Kinematics.cpp
   aba/Aba.cpp
   aba/Crba.cpp

@@ -37,27 +37,6 @@ void sizeResult(const AbaModel& model, DynamicsResult& out) {
     out = makeResult(model);
 }
 
-// A revolute leaf's articulated inertia is its rigid one: pass 2 takes a shorter route.
-bool usesRigidLeafStep(const EngineBody& eb) { return eb.leaf && eb.type == Mobility::Revolute && !eb.degenerate; }
-
-// Pass 1, after kinematics(): rigid-body inertias and bias forces. Returns the bodies'
-// kinetic energy, since I v is at hand.
-double articulatedInit(const AbaModel& model, AbaData& data) {
-  Vec3 n, f;
-  double twiceT = 0;
-  for (int i = 0; i < model.size(); ++i) {
-    BodyScratch& d = data.body[i];
-    const RigidInertia& I = model.bodies()[i].I;
-    if (!usesRigidLeafStep(model.bodies()[i])) d.IA.setRigid(I);  // else pass 2 reads I itself
-    I.apply(d.w, d.v, n, f);
-    twiceT += dot(d.w, n) + dot(d.v, f);
-    crossForce(d.w, d.v, n, f, d.pn, d.pf);
-    d.pn = minus(d.pn, d.xn);
-    d.pf = minus(d.pf, d.xf);
-  }
-  return 0.5 * twiceT;
-}
-
 // pA_parent += X^T pa.
 void addBiasToParent(const Transform& X, const Vec3& pan, const Vec3& paf, BodyScratch& parent) {
   Vec3 tn, tf;
@@ -66,26 +45,28 @@ void addBiasToParent(const Transform& X, const Vec3& pan, const Vec3& paf, BodyS
   parent.pf = plus(parent.pf, tf);
 }
 
-// Pass 2 for a leaf, IA = I = (m, h, Io): U = I e_z = [Io e_z; e_z x h], D = Io_22.
-void leafInward(const EngineBody& eb, AbaData& data, BodyScratch& d) {
+// Pass 2 for a leaf with its projection precomputed (LeafProjection.h). U, D and Ia are
+// constants; pa = pA + Ia c + U D^-1 u = pA + I c - U D^-1 (U^T c - u), with I rigid.
+void leafInward(const EngineBody& eb, const LeafProjection& L, AbaData& data, int i) {
+  BodyScratch& d = data.body[i];
+  d.Un = L.Un;
+  d.Uf = L.Uf;
+  d.D = L.D;
+  d.Dinv = L.Dinv;
+  d.u = d.tau - d.pn[2];
+  if (eb.parent < 0) return;
   const RigidInertia& I = eb.I;
   const double hx = I.h[0], hy = I.h[1], hz = I.h[2], m = I.m;
-  d.Un = Vec3(I.Io(0, 2), I.Io(1, 2), I.Io(2, 2));
-  d.Uf = Vec3(-hy, hx, 0);
-  d.D = I.Io(2, 2);
-  d.u = d.tau - d.pn[2];
-  d.Dinv = 1.0 / d.D;
-  if (eb.parent < 0) return;
   // I c = [Io cw + h x cv; m cv - h x cw] with c = (c0, c1, 0; c3, c4, 0).
   const double c0 = d.cw[0], c1 = d.cw[1], c3 = d.cv[0], c4 = d.cv[1];
   const Vec3 n(I.Io(0, 0) * c0 + I.Io(0, 1) * c1 - hz * c4, I.Io(1, 0) * c0 + I.Io(1, 1) * c1 + hz * c3,
                I.Io(2, 0) * c0 + I.Io(2, 1) * c1 + hx * c4 - hy * c3);
   const Vec3 f(m * c3 + hz * c1, m * c4 - hz * c0, hy * c0 - hx * c1);
-  const double Uc = (d.Un[0] * c0 + d.Un[1] * c1 + d.Uf[0] * c3 + d.Uf[1] * c4 - d.u) * d.Dinv;
-  const Vec3 pan(d.pn[0] + n[0] - Uc * d.Un[0], d.pn[1] + n[1] - Uc * d.Un[1], d.pn[2] + n[2] - Uc * d.Un[2]);
-  const Vec3 paf(d.pf[0] + f[0] - Uc * d.Uf[0], d.pf[1] + f[1] - Uc * d.Uf[1], d.pf[2] + f[2]);
+  const double Uc = (L.Un[0] * c0 + L.Un[1] * c1 + L.Uf[0] * c3 + L.Uf[1] * c4 - d.u) * L.Dinv;
+  const Vec3 pan(d.pn[0] + n[0] - Uc * L.Un[0], d.pn[1] + n[1] - Uc * L.Un[1], d.pn[2] + n[2] - Uc * L.Un[2]);
+  const Vec3 paf(d.pf[0] + f[0] - Uc * L.Uf[0], d.pf[1] + f[1] - Uc * L.Uf[1], d.pf[2] + f[2]);
   BodyScratch& p = data.body[eb.parent];
-  addProjectedRigidInertia(d.X, I, d.Un, d.Uf, d.Dinv, p.IA);
+  addLeafProjection(L, data.cos_angle[i], data.sin_angle[i], p.IA);
   addBiasToParent(d.X, pan, paf, p);
 }
 
@@ -96,8 +77,8 @@ void articulatedInward(const AbaModel& model, AbaData& data) {
     const EngineBody& eb = bodies[i];
     BodyScratch& d = data.body[i];
     if (eb.type == Mobility::Free) continue;  // a root: solved in pass 3
-    if (usesRigidLeafStep(eb)) {
-      leafInward(eb, data, d);
+    if (eb.leaf_projection >= 0) {
+      leafInward(eb, model.leafProjections()[eb.leaf_projection], data, i);
       continue;
     }
     const Inertia& IA = d.IA;
@@ -157,6 +138,14 @@ void articulatedOutward(const AbaModel& model, AbaData& data, const Vec3& gravit
     }
     const Vec3& paw = eb.parent < 0 ? data.base_aw : data.body[eb.parent].aw;
     const Vec3& pav = eb.parent < 0 ? data.base_av : data.body[eb.parent].av;
+    if (eb.leaf_projection >= 0) {  // no child needs a_i
+      const double Ua = leafUTransposeA(model.leafProjections()[eb.leaf_projection], data.cos_angle[i],
+                                        data.sin_angle[i], paw, pav, d.cw, d.cv);
+      d.qdd = (d.u - Ua) * d.Dinv;
+      out.qddot[eb.vi] = d.qdd;
+      out.hinge_inertia[eb.joint] = d.D;
+      continue;
+    }
     d.X.applyMotion(paw, pav, d.aw, d.av);
     d.aw = plus(d.aw, d.cw);
     d.av = plus(d.av, d.cv);
@@ -183,10 +172,9 @@ void articulatedOutward(const AbaModel& model, AbaData& data, const Vec3& gravit
 
 FOOTMBS_CPU_VARIANTS void articulatedBodyAlgorithm(const AbaModel& model, AbaData& data, const State& state,
                                                    const Loading& loading, DynamicsResult& out) {
-  kinematics(model, data, state, &loading.base_motion);
+  const double T = kinematics(model, data, state, &loading.base_motion, true);  // pass 1
   gatherLoads(model, data, state, loading, true);
   baseAcceleration(data, loading);
-  const double T = articulatedInit(model, data);
   articulatedInward(model, data);
   articulatedOutward(model, data, loading.gravity_G, out);
   out.kinetic_energy = T + baseKinetic(model, data);

@@ -83,6 +83,12 @@ AbaModel::AbaModel(const Model& model) : model_(model) {
     placement_[b] = {static_cast<int>(bodies_.size()), R_BE.transpose(), Vec3::Zero()};
     bodies_.push_back(eb);
   }
+  for (EngineBody& eb : bodies_) {
+    LeafProjection L;
+    if (!projectLeaf(eb, L)) continue;
+    eb.leaf_projection = static_cast<int>(leaf_projections_.size());
+    leaf_projections_.push_back(L);
+  }
   for (const ContactSite& s : model_.sites) {
     if (s.body < 0 || s.body >= nb) throw std::invalid_argument("site " + s.name + ": body index out of range");
     site_p_EoS_E_.push_back(stationInEngine(s.body, s.p_BoS_B));
@@ -96,6 +102,8 @@ AbaData::AbaData(const AbaModel& model)
       angle(Eigen::VectorXd::Zero(model.size())),
       sin_angle(Eigen::VectorXd::Zero(model.size())),
       cos_angle(Eigen::VectorXd::Ones(model.size())),
+      posed(model.size(), 0),
+      chain(model.size(), -1),
       M(model.model().nv, model.model().nv),
       h(model.model().nv),
       rhs(model.model().nv),

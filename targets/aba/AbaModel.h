@@ -21,6 +21,7 @@
 #include <vector>
 
 #include "generator/model/Model.h"
+#include "targets/aba/LeafProjection.h"
 #include "targets/aba/SpatialInertia.h"
 
 namespace footmbs::aba {
@@ -32,6 +33,7 @@ struct EngineBody {
   Mobility type = Mobility::Revolute;
   bool degenerate = false;      // zero axis: S = 0, so D = 0 and q'' is not finite
   bool leaf = true;             // no engine body below: its articulated inertia is its rigid one
+  int leaf_projection = -1;     // index into AbaModel::leafProjections(), or -1: the general step
   int joint = -1;               // Model joint index
   int qi = 0, vi = 0;           // offsets into q, v
   double stiffness = 0, damping = 0, q_rest = 0;
@@ -64,6 +66,7 @@ class AbaModel {
   }
   const std::vector<Vec3>& siteStations() const { return site_p_EoS_E_; }   // per Model site
   const Vec3& baseOrigin() const { return p_GoF0_G_; }
+  const std::vector<LeafProjection>& leafProjections() const { return leaf_projections_; }
   const RigidInertia& baseInertia() const { return base_inertia_; }  // all welded to ground, in F0
   // True if body 0 is welded to ground, the only base a prescribed motion may drive.
   bool weldedBase() const { return welded_base_; }
@@ -74,6 +77,7 @@ class AbaModel {
   std::vector<EngineBody> bodies_;
   std::vector<BodyPlacement> placement_;
   std::vector<Vec3> site_p_EoS_E_;
+  std::vector<LeafProjection> leaf_projections_;
   Vec3 p_GoF0_G_ = Vec3::Zero();
   RigidInertia base_inertia_;
   bool welded_base_ = false;
@@ -83,16 +87,18 @@ class AbaModel {
 // Per-body scratch of all three algorithms.
 struct BodyScratch {
   Transform X;                  // X_{i <- parent}
-  Mat3 R_GE;                    // orientation in G
-  Vec3 p_GoEo_G;                // origin in G
+  Mat3 R_GE;                    // orientation in G    } set by placeInGround(), on demand
+  Vec3 p_GoEo_G;                // origin in G         }
+  Vec3 g_E;                     // gravity in the engine frame (potential energy)
+  double g_dot_p_GoEo_G = 0;    // g . p_GoEo_G
   Vec3 w, v;                    // spatial velocity (engine frame)
   Vec3 cw, cv;                  // velocity-product acceleration c_i
-  Vec3 xn, xf;                  // external force (engine frame, about Eo)
   Inertia IA;                   // articulated (ABA) or composite (CRBA) inertia
-  Vec3 pn, pf;                  // bias force pA
+  Vec3 pn, pf;                  // bias force pA: v x* I v - applied force, then the children's pa
   Vec3 Un, Uf;                  // U = IA S (revolute)
   double D = 0, Dinv = 0, u = 0, tau = 0;
-  Vec3 aw, av;                  // spatial acceleration (apparent: gravity as -g of F0)
+  Vec3 aw, av;                  // spatial acceleration (apparent: gravity as -g of F0); the ABA
+                                // leaves it unset for leaves with a LeafProjection
   Vec3 fn, ff;                  // RNEA body force
   double qdd = 0;
 };
@@ -106,6 +112,9 @@ class AbaData {
   Mat3 base_R = Mat3::Identity();  // R_GF0, constant: F0 has G's axes
   // Joint angles (0 for free roots) and their sines and cosines, one per engine body.
   Eigen::VectorXd angle, sin_angle, cos_angle;
+  // Which bodies' R_GE and p_GoEo_G are current in this call, and a walk's scratch.
+  std::vector<std::uint8_t> posed;
+  std::vector<int> chain;
   Eigen::MatrixXd M;      // CRBA scratch
   Eigen::VectorXd h, rhs;
   Eigen::LLT<Eigen::MatrixXd> llt;

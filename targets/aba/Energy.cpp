@@ -5,21 +5,23 @@ namespace footmbs::aba {
 
 double kineticEnergy(const AbaModel& model, AbaData& data, const State& state) {
   checkInputs(model, state, nullptr);
-  kinematics(model, data, state, nullptr);
+  kinematics(model, data, state, nullptr, false);
   return kineticFromKinematics(model, data);
 }
 
 double potentialEnergy(const AbaModel& model, AbaData& data, const State& state, const Loading& loading) {
   checkInputs(model, state, nullptr);
-  kinematics(model, data, state, nullptr);
+  kinematics(model, data, state, nullptr, false);
   return potentialFromKinematics(model, data, state, loading);
 }
 
 double mechanicalPower(const AbaModel& model, AbaData& data, const State& state, const Loading& loading) {
   checkInputs(model, state, &loading);
-  kinematics(model, data, state, &loading.base_motion);
-  // Springs are in V, so only tau and the dampers count among the joint loads; every
-  // applied force (station, base wrench, tissue, a free root's tau) is in xn/xf.
+  kinematics(model, data, state, &loading.base_motion, false);
+  // Springs are in V, so only tau and the dampers count among the joint loads. Every
+  // applied force (station, base wrench, tissue, a free root's tau) is collected, with
+  // its sign turned, in pn/pf started at zero.
+  for (BodyScratch& d : data.body) d.pn = d.pf = Vec3::Zero();
   Loading noSprings = loading;
   noSprings.joint_springs = false;
   gatherLoads(model, data, state, noSprings, true);
@@ -27,7 +29,7 @@ double mechanicalPower(const AbaModel& model, AbaData& data, const State& state,
   for (int i = 0; i < model.size(); ++i) {
     const EngineBody& eb = model.bodies()[i];
     const BodyScratch& d = data.body[i];
-    P += d.w.dot(d.xn) + d.v.dot(d.xf);
+    P -= d.w.dot(d.pn) + d.v.dot(d.pf);
     if (eb.type != Mobility::Revolute) continue;
     const double qd = state.v[eb.vi];
     P += d.tau * qd;

@@ -25,16 +25,23 @@ inline double kineticFromKinematics(const AbaModel& model, const AbaData& data) 
   return 0.5 * T + baseKinetic(model, data);
 }
 
-// After kinematics(): V = -sum m g . p_GoBcm_G + the joint springs' energy.
-inline double potentialFromKinematics(const AbaModel& model, const AbaData& data, const State& state, const Loading& loading) {
+// After kinematics(): V = -sum m g . p_GoBcm_G + the joint springs' energy. Gravity is
+// carried down the tree in each body's frame instead of placing every body in G:
+// g_E = E g_parent and g . p_GoEo_G = (g . p_GoPo_G) + g_parent . r, so that
+// m g . p_GoBcm_G = m (g . p_GoEo_G) + g_E . h (h = m c, the first moment in E).
+inline double potentialFromKinematics(const AbaModel& model, AbaData& data, const State& state, const Loading& loading) {
   const Vec3& g = loading.gravity_G;
-  // m p_GoBcm_G = m p_GoEo_G + R_GE h, with h = m c the first moment in E.
   const RigidInertia& base = model.baseInertia();
-  double V = -g.dot(base.m * model.baseOrigin() + base.h);
+  const double g_dot_p_GoF0_G = dot(g, model.baseOrigin());
+  double V = -(base.m * g_dot_p_GoF0_G + dot(g, base.h));
   for (int i = 0; i < model.size(); ++i) {
-    const BodyScratch& d = data.body[i];
+    BodyScratch& d = data.body[i];
+    const int p = model.bodies()[i].parent;
+    const Vec3& g_P = p < 0 ? g : data.body[p].g_E;
+    d.g_E = times(d.X.E, g_P);
+    d.g_dot_p_GoEo_G = (p < 0 ? g_dot_p_GoF0_G : data.body[p].g_dot_p_GoEo_G) + dot(g_P, d.X.r);
     const RigidInertia& I = model.bodies()[i].I;
-    V -= I.m * dot(g, d.p_GoEo_G) + dot(g, times(d.R_GE, I.h));
+    V -= I.m * d.g_dot_p_GoEo_G + dot(d.g_E, I.h);
   }
   if (loading.joint_springs)
     for (const EngineBody& eb : model.bodies())

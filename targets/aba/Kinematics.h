@@ -4,7 +4,9 @@
 // Defined inline so that aba::forwardDynamics can compile them into its own
 // instruction-set variants (targets/aba/Aba.cpp); every other caller gets the plain copy.
 #include <Eigen/Geometry>
+#include <algorithm>
 #include <cmath>
+#include <cstdint>
 
 #include "generator/model/TissueLaw.h"
 #include "targets/aba/AbaModel.h"
@@ -19,71 +21,103 @@ inline Mat3 freeRotation(const State& state, int qi) {
   return quat.normalized().toRotationMatrix();
 }
 
-// X_i(q), R_GE, p_GoEo_G, v_i and c_i = v_i x S q'. The base F0 moves with
-// base->prescribed velocity, if any.
-inline void kinematics(const AbaModel& model, AbaData& data, const State& state, const BaseMotion* base) {
+namespace detail {
+
+// Body i's X_i(q), v_i and c_i = v_i x S q', its parent's v already known.
+inline void bodyVelocity(const AbaModel& model, AbaData& data, const State& state, int i) {
+  const EngineBody& eb = model.bodies()[i];
+  BodyScratch& d = data.body[i];
+  const int p = eb.parent;
+  if (eb.type == Mobility::Free) {
+    const Mat3 R_GB = freeRotation(state, eb.qi);
+    const Vec3 p_GoBo_G = state.q.segment<3>(eb.qi + 4);
+    d.X.E = R_GB.transpose();
+    d.X.r = p_GoBo_G - model.baseOrigin();
+    d.R_GE = R_GB;
+    d.p_GoEo_G = p_GoBo_G;
+    data.posed[i] = 1;
+    // The free root's speeds are absolute (in G), whatever the base does.
+    d.w.noalias() = d.X.E * state.v.segment<3>(eb.vi);
+    d.v.noalias() = d.X.E * state.v.segment<3>(eb.vi + 3);
+    d.cw.setZero();
+    d.cv.setZero();
+    return;
+  }
+  Mat3& E = d.X.E;
+  if (eb.degenerate) E = eb.E_J;
+  else jointRotation(eb.E_J, data.cos_angle[i], data.sin_angle[i], E);
+  d.X.r = eb.r;
+  const Vec3& pw = p < 0 ? data.base_w : data.body[p].w;
+  const Vec3& pv = p < 0 ? data.base_v : data.body[p].v;
+  d.X.applyMotion(pw, pv, d.w, d.v);
+  if (eb.degenerate) {
+    d.cw.setZero();
+    d.cv.setZero();
+    return;
+  }
+  const double qd = state.v[eb.vi];
+  d.w[2] += qd;
+  // c = v x (e_z q'), since e_z x e_z = 0 the joint's own rate drops out.
+  d.cw = Vec3(d.w[1] * qd, -d.w[0] * qd, 0);
+  d.cv = Vec3(d.v[1] * qd, -d.v[0] * qd, 0);
+}
+
+}  // namespace detail
+
+// Featherstone's first outward pass (RBDA Table 7.1): X_i(q), v_i and c_i for every body;
+// with bias, also the velocity-product force p_i = v_i x* I_i v_i (gatherLoads() then
+// takes the applied forces off it) and IA_i = I_i where pass 2 needs an IA (every body
+// without a precomputed LeafProjection; the CRBA's composite inertias start from it too).
+// Returns the bodies' kinetic energy when bias is set (I v is at hand), else 0. The base
+// F0 moves with base->prescribed velocity, if any.
+//
+// The pose in G (R_GE, p_GoEo_G) is left to placeInGround(), since only bodies that
+// carry an applied force need it; a free root's pose is set here, being its q.
+inline double kinematics(const AbaModel& model, AbaData& data, const State& state, const BaseMotion* base,
+                         bool bias) {
   const bool moving = base && base->prescribed;
   data.base_w = moving ? base->w_GB_G : Vec3::Zero();
   data.base_v = moving ? base->v_GBo_G : Vec3::Zero();
   const auto& bodies = model.bodies();
   const int n = model.size();
+  std::fill(data.posed.begin(), data.posed.end(), std::uint8_t{0});
   // All angles first, in one branch-free batch the compiler vectorizes.
   for (int i = 0; i < n; ++i) data.angle[i] = bodies[i].type == Mobility::Revolute ? state.q[bodies[i].qi] : 0.0;
   sinCosBatch(data.angle.data(), n, data.sin_angle.data(), data.cos_angle.data());
+  double twiceT = 0;
+  for (int i = 0; i < n; ++i) detail::bodyVelocity(model, data, state, i);
+  if (!bias) return 0;
   for (int i = 0; i < n; ++i) {
     const EngineBody& eb = bodies[i];
     BodyScratch& d = data.body[i];
-    const int p = eb.parent;
+    if (eb.leaf_projection < 0) d.IA.setRigid(eb.I);
+    Vec3 In, If;
+    eb.I.apply(d.w, d.v, In, If);
+    twiceT += dot(d.w, In) + dot(d.v, If);
+    crossForce(d.w, d.v, In, If, d.pn, d.pf);
+  }
+  return 0.5 * twiceT;
+}
+
+// After kinematics(): R_GE and p_GoEo_G of engine body i (-1: the base, always placed)
+// and of its ancestors, each computed once per call.
+inline void placeInGround(const AbaModel& model, AbaData& data, int i) {
+  int top = 0;
+  for (int j = i; j >= 0 && !data.posed[j]; j = model.bodies()[j].parent) data.chain[top++] = j;
+  while (top > 0) {
+    const int j = data.chain[--top];
+    const int p = model.bodies()[j].parent;
     const Mat3& R_Gp = p < 0 ? data.base_R : data.body[p].R_GE;
     const Vec3& p_Gp = p < 0 ? model.baseOrigin() : data.body[p].p_GoEo_G;
-    if (eb.type == Mobility::Free) {
-      const Mat3 R_GB = freeRotation(state, eb.qi);
-      const Vec3 p_GoBo_G = state.q.segment<3>(eb.qi + 4);
-      d.X.E = R_GB.transpose();
-      d.X.r = p_GoBo_G - model.baseOrigin();
-      d.R_GE = R_GB;
-      d.p_GoEo_G = p_GoBo_G;
-      // The free root's speeds are absolute (in G), whatever the base does.
-      d.w.noalias() = d.X.E * state.v.segment<3>(eb.vi);
-      d.v.noalias() = d.X.E * state.v.segment<3>(eb.vi + 3);
-      d.cw.setZero();
-      d.cv.setZero();
-      continue;
-    }
-    const double qd = state.v[eb.vi];
-    const Mat3& EJ = eb.E_J;
-    Mat3& E = d.X.E;
-    if (eb.degenerate) {
-      E = EJ;
-    } else {
-      const double c = data.cos_angle[i], s = data.sin_angle[i];
-      // E = Rz(q)^T E_J: the child turns about the joint frame's z.
+    BodyScratch& d = data.body[j];
+    const Mat3& E = d.X.E;
+    // R_GE = R_Gp E^T: column c is R_Gp times row c of E.
 #pragma GCC unroll 3
-      for (int k = 0; k < 3; ++k) {
-        E(0, k) = c * EJ(0, k) + s * EJ(1, k);
-        E(1, k) = c * EJ(1, k) - s * EJ(0, k);
-        E(2, k) = EJ(2, k);
-      }
-    }
-    d.X.r = eb.r;
-    // R_GE = R_Gp E^T: column j is R_Gp times row j of E.
+    for (int c = 0; c < 3; ++c)
 #pragma GCC unroll 3
-    for (int j = 0; j < 3; ++j)
-#pragma GCC unroll 3
-      for (int k = 0; k < 3; ++k) d.R_GE(k, j) = R_Gp(k, 0) * E(j, 0) + R_Gp(k, 1) * E(j, 1) + R_Gp(k, 2) * E(j, 2);
-    d.p_GoEo_G = plus(p_Gp, times(R_Gp, eb.r));
-    const Vec3& pw = p < 0 ? data.base_w : data.body[p].w;
-    const Vec3& pv = p < 0 ? data.base_v : data.body[p].v;
-    d.X.applyMotion(pw, pv, d.w, d.v);
-    if (eb.degenerate) {
-      d.cw.setZero();
-      d.cv.setZero();
-      continue;
-    }
-    d.w[2] += qd;
-    // c = v x (e_z q'), since e_z x e_z = 0 the joint's own rate drops out.
-    d.cw = Vec3(d.w[1] * qd, -d.w[0] * qd, 0);
-    d.cv = Vec3(d.v[1] * qd, -d.v[0] * qd, 0);
+      for (int k = 0; k < 3; ++k) d.R_GE(k, c) = R_Gp(k, 0) * E(c, 0) + R_Gp(k, 1) * E(c, 1) + R_Gp(k, 2) * E(c, 2);
+    d.p_GoEo_G = plus(p_Gp, times(R_Gp, d.X.r));
+    data.posed[j] = 1;
   }
 }
 
@@ -102,45 +136,49 @@ inline void baseAcceleration(AbaData& data, const Loading& loading) {
 }
 
 // After kinematics(): a station's position and velocity in G.
-inline void stationPoint(const AbaModel& model, const AbaData& data, int engine, const Vec3& p_EoS_E, Vec3& p_GoS_G,
-                  Vec3& v_GS_G) {
+inline void stationPoint(const AbaModel& model, AbaData& data, int engine, const Vec3& p_EoS_E, Vec3& p_GoS_G,
+                         Vec3& v_GS_G) {
   if (engine < 0) {
     p_GoS_G = model.baseOrigin() + p_EoS_E;
     v_GS_G = data.base_v + data.base_w.cross(p_EoS_E);
     return;
   }
+  placeInGround(model, data, engine);
   const BodyScratch& d = data.body[engine];
   p_GoS_G = plus(d.p_GoEo_G, times(d.R_GE, p_EoS_E));
   v_GS_G = times(d.R_GE, plus(d.v, cross(d.w, p_EoS_E)));
 }
 
 namespace detail {
-inline void addStationForce(AbaData& data, int engine, const Vec3& p_EoS_E, const Vec3& f_G) {
+// An applied force on engine body i, about its origin: the bias force is v x* I v - f.
+inline void applyForce(BodyScratch& d, const Vec3& n_E, const Vec3& f_E) {
+  d.pn = minus(d.pn, n_E);
+  d.pf = minus(d.pf, f_E);
+}
+inline void addStationForce(const AbaModel& model, AbaData& data, int engine, const Vec3& p_EoS_E, const Vec3& f_G) {
   if (engine < 0) return;  // carried by the base
+  placeInGround(model, data, engine);
   BodyScratch& d = data.body[engine];
   const Vec3 f_E = transposeTimes(d.R_GE, f_G);
-  d.xf = plus(d.xf, f_E);
-  d.xn = plus(d.xn, cross(p_EoS_E, f_E));
+  applyForce(d, cross(p_EoS_E, f_E), f_E);
 }
 }  // namespace detail
 
-// After kinematics(): the external forces on each engine body in its frame (xn, xf) and
-// each revolute joint's torque (tau), springs and dampers included. withTau = false
-// leaves loading.tau out (RNEA).
+// After kinematics(): each engine body's applied forces, in its frame about its origin,
+// taken off its bias force (pn, pf: start them at v x* I v, or at zero to collect minus
+// the applied force alone), and each revolute joint's torque tau, springs and dampers
+// included. withTau = false leaves loading.tau out (RNEA).
 inline void gatherLoads(const AbaModel& model, AbaData& data, const State& state, const Loading& loading, bool withTau) {
   const auto& bodies = model.bodies();
   const bool tau = withTau && loading.tau.size() != 0;
   for (int i = 0; i < model.size(); ++i) {
     const EngineBody& eb = bodies[i];
     BodyScratch& d = data.body[i];
-    d.xn = Vec3(0, 0, 0);
-    d.xf = Vec3(0, 0, 0);
     if (eb.type == Mobility::Free) {
       d.tau = 0;
-      if (tau) {  // generalized force of a free joint = wrench at Bo in G
-        d.xn.noalias() = d.R_GE.transpose() * loading.tau.segment<3>(eb.vi);
-        d.xf.noalias() = d.R_GE.transpose() * loading.tau.segment<3>(eb.vi + 3);
-      }
+      if (tau)  // generalized force of a free joint = wrench at Bo in G
+        detail::applyForce(d, transposeTimes(d.R_GE, loading.tau.segment<3>(eb.vi)),
+                           transposeTimes(d.R_GE, loading.tau.segment<3>(eb.vi + 3)));
       continue;
     }
     double t = tau ? loading.tau[eb.vi] : 0.0;
@@ -150,13 +188,13 @@ inline void gatherLoads(const AbaModel& model, AbaData& data, const State& state
   const int root = model.rootEngineBody();
   if (root >= 0) {
     const Vec3 p_EoBo_E = model.placement(0).p_EoBo_E;
+    placeInGround(model, data, root);
     BodyScratch& d = data.body[root];
     const Vec3 f_E = transposeTimes(d.R_GE, loading.base_force_G);
-    d.xf = plus(d.xf, f_E);
-    d.xn = plus(d.xn, plus(transposeTimes(d.R_GE, loading.base_moment_G), cross(p_EoBo_E, f_E)));
+    detail::applyForce(d, plus(transposeTimes(d.R_GE, loading.base_moment_G), cross(p_EoBo_E, f_E)), f_E);
   }
   for (const StationForce& f : loading.station_forces)
-    detail::addStationForce(data, model.placement(f.body).engine, model.stationInEngine(f.body, f.p_BoS_B), f.f_G);
+    detail::addStationForce(model, data, model.placement(f.body).engine, model.stationInEngine(f.body, f.p_BoS_B), f.f_G);
   if (!loading.tissue.enabled) return;
   const Model& m = model.model();
   for (std::size_t s = 0; s < m.sites.size(); ++s) {
@@ -168,9 +206,8 @@ inline void gatherLoads(const AbaModel& model, AbaData& data, const State& state
                          (loading.tissue.offset.empty() ? 0.0 : loading.tissue.offset[s]);
     const double rate = v_GS_G.z() + (loading.tissue.offset_rate.empty() ? 0.0 : loading.tissue.offset_rate[s]);
     // z of G points down, so the tissue pushes the site along -z.
-    detail::addStationForce(data, engine, p_EoS_E, Vec3(0, 0, -tissueForce(m.sites[s], delta, rate)));
+    detail::addStationForce(model, data, engine, p_EoS_E, Vec3(0, 0, -tissueForce(m.sites[s], delta, rate)));
   }
 }
-
 
 }  // namespace footmbs::aba

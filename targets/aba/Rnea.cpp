@@ -17,7 +17,7 @@ void rnea(const AbaModel& model, AbaData& data, const State& state, const Eigen:
   if (qddot && qddot->size() != model.model().nv)
     throw std::invalid_argument("qddot has " + std::to_string(qddot->size()) + " entries; the model needs " +
                                 std::to_string(model.model().nv));
-  kinematics(model, data, state, &loading.base_motion);
+  kinematics(model, data, state, &loading.base_motion, true);  // pn, pf = v x* I v
   gatherLoads(model, data, state, loading, false);
   baseAcceleration(data, loading);
   tau.resize(model.model().nv);
@@ -42,12 +42,10 @@ void rnea(const AbaModel& model, AbaData& data, const State& state, const Eigen:
       d.av += d.cv;
       if (qddot && !eb.degenerate) d.aw.z() += (*qddot)[eb.vi];
     }
-    Vec3 n1, f1, n2, f2;
+    Vec3 n1, f1;
     eb.I.apply(d.aw, d.av, n1, f1);
-    eb.I.apply(d.w, d.v, n2, f2);
-    crossForce(d.w, d.v, n2, f2, d.fn, d.ff);
-    d.fn += n1 - d.xn;
-    d.ff += f1 - d.xf;
+    d.fn = plus(n1, d.pn);  // pn, pf: v x* I v less the applied forces
+    d.ff = plus(f1, d.pf);
   }
   for (int i = n - 1; i >= 0; --i) {
     const EngineBody& eb = bodies[i];

@@ -43,6 +43,16 @@ inline void crossForce(const Vec3& w, const Vec3& v, const Vec3& fn, const Vec3&
   of = cross(w, ff);
 }
 
+// E = Rz(q)^T E_J from cos q and sin q: a revolute child turns about its joint frame's z.
+inline void jointRotation(const Mat3& E_J, double c, double s, Mat3& E) {
+#pragma GCC unroll 3
+  for (int k = 0; k < 3; ++k) {
+    E(0, k) = c * E_J(0, k) + s * E_J(1, k);
+    E(1, k) = c * E_J(1, k) - s * E_J(0, k);
+    E(2, k) = E_J(2, k);
+  }
+}
+
 // A Plücker transform X_CP for motion vectors (from P coordinates to C coordinates).
 struct Transform {
   Mat3 E = Mat3::Identity();

@@ -181,47 +181,4 @@ inline void addProjectedInertia(const Transform& X, const Inertia& IA, double Di
   detail::addShifted(X.r, A1, H1, M1, out);
 }
 
-// The same step for a body with nothing articulated below it (a leaf), whose IA is its
-// rigid inertia (m, h, Io): X^T Ia X = X^T I X - (X^T U)(X^T U)^T / D. The rigid part
-// moves as ten numbers (parallel-axis theorem), and the projection is one rank-1 update
-// in the parent, about 40 % less arithmetic than the general form above. U = I S and
-// D = Io_22 as the caller computed them.
-inline void addProjectedRigidInertia(const Transform& X, const RigidInertia& I, const Vec3& Un, const Vec3& Uf,
-                                     double Dinv, Inertia& out) {
-  const Mat3& E = X.E;
-  const double m = I.m;
-  const double rx = X.r.x(), ry = X.r.y(), rz = X.r.z();
-  const double Io[6] = {I.Io(0, 0), I.Io(0, 1), I.Io(0, 2), I.Io(1, 1), I.Io(1, 2), I.Io(2, 2)};
-  double A1[6];
-  detail::rotateSymmetric(E, Io, A1);
-  const Vec3 hP = transposeTimes(E, I.h);  // first moment about Co in P's axes
-  // About Po: Io + m (r.r 1 - r r^T) + 2 (r.h) 1 - r h^T - h r^T.
-  const double rr = rx * rx + ry * ry + rz * rz, rh = rx * hP[0] + ry * hP[1] + rz * hP[2];
-  const double diag = m * rr + 2 * rh;
-  const double r[3] = {rx, ry, rz};
-  double Ao[6];
-#pragma GCC unroll 3
-  for (int i = 0; i < 3; ++i)
-#pragma GCC unroll 3
-    for (int j = i; j < 3; ++j)
-      Ao[sym(i, j)] = A1[sym(i, j)] - m * r[i] * r[j] - r[i] * hP[j] - hP[i] * r[j] + (i == j ? diag : 0.0);
-  const Vec3 h = Vec3(hP[0] + m * rx, hP[1] + m * ry, hP[2] + m * rz);  // first moment about Po
-  // X^T U, a force: [E^T Un + r x E^T Uf; E^T Uf].
-  const Vec3 of = transposeTimes(E, Uf);
-  const Vec3 on = plus(transposeTimes(E, Un), cross(X.r, of));
-  const Vec3 gn = Vec3(on[0] * Dinv, on[1] * Dinv, on[2] * Dinv), gf = Vec3(of[0] * Dinv, of[1] * Dinv, of[2] * Dinv);
-#pragma GCC unroll 3
-  for (int i = 0; i < 3; ++i)
-#pragma GCC unroll 3
-    for (int j = i; j < 3; ++j) {
-      out.A[sym(i, j)] += Ao[sym(i, j)] - gn[i] * on[j];
-      out.M[sym(i, j)] += (i == j ? m : 0.0) - gf[i] * of[j];
-    }
-  const double Hs[9] = {0, -h[2], h[1], h[2], 0, -h[0], -h[1], h[0], 0};  // h x
-#pragma GCC unroll 3
-  for (int i = 0; i < 3; ++i)
-#pragma GCC unroll 3
-    for (int j = 0; j < 3; ++j) out.H[3 * i + j] += Hs[3 * i + j] - gn[i] * of[j];
-}
-
 }  // namespace footmbs::aba
