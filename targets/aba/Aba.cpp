@@ -49,11 +49,7 @@ void addBiasToParent(const Transform& X, const Vec3& pan, const Vec3& paf, BodyS
 // constants; pa = pA + Ia c + U D^-1 u = pA + I c - U D^-1 (U^T c - u), with I rigid.
 void leafInward(const EngineBody& eb, const LeafProjection& L, AbaData& data, int i) {
   BodyScratch& d = data.body[i];
-  d.Un = L.Un;
-  d.Uf = L.Uf;
-  d.D = L.D;
-  d.Dinv = L.Dinv;
-  d.u = d.tau - d.pn[2];
+  d.u = d.tau - d.pn[2];  // U, D and D^-1 stay in L
   if (eb.parent < 0) return;
   const RigidInertia& I = eb.I;
   const double hx = I.h[0], hy = I.h[1], hz = I.h[2], m = I.m;
@@ -72,7 +68,7 @@ void leafInward(const EngineBody& eb, const LeafProjection& L, AbaData& data, in
 
 // Pass 2.
 void articulatedInward(const AbaModel& model, AbaData& data) {
-  const auto& bodies = model.bodies();
+  const EngineBody* bodies = model.bodies().data();
   for (int i = model.size() - 1; i >= 0; --i) {
     const EngineBody& eb = bodies[i];
     BodyScratch& d = data.body[i];
@@ -114,8 +110,9 @@ void articulatedInward(const AbaModel& model, AbaData& data) {
 
 // Pass 3.
 void articulatedOutward(const AbaModel& model, AbaData& data, const Vec3& gravity_G, DynamicsResult& out) {
-  const auto& bodies = model.bodies();
-  for (int i = 0; i < model.size(); ++i) {
+  const EngineBody* bodies = model.bodies().data();
+  const int n = model.size();
+  for (int i = 0; i < n; ++i) {
     const EngineBody& eb = bodies[i];
     BodyScratch& d = data.body[i];
     if (eb.type == Mobility::Free) {
@@ -139,11 +136,11 @@ void articulatedOutward(const AbaModel& model, AbaData& data, const Vec3& gravit
     const Vec3& paw = eb.parent < 0 ? data.base_aw : data.body[eb.parent].aw;
     const Vec3& pav = eb.parent < 0 ? data.base_av : data.body[eb.parent].av;
     if (eb.leaf_projection >= 0) {  // no child needs a_i
-      const double Ua = leafUTransposeA(model.leafProjections()[eb.leaf_projection], data.cos_angle[i],
-                                        data.sin_angle[i], paw, pav, d.cw, d.cv);
-      d.qdd = (d.u - Ua) * d.Dinv;
+      const LeafProjection& L = model.leafProjections()[eb.leaf_projection];
+      const double Ua = leafUTransposeA(L, data.cos_angle[i], data.sin_angle[i], paw, pav, d.cw, d.cv);
+      d.qdd = (d.u - Ua) * L.Dinv;
       out.qddot[eb.vi] = d.qdd;
-      out.hinge_inertia[eb.joint] = d.D;
+      out.hinge_inertia[eb.joint] = L.D;
       continue;
     }
     d.X.applyMotion(paw, pav, d.aw, d.av);

@@ -62,7 +62,7 @@ class AbaModel {
   // Station of a Model body, in its engine body's frame.
   Vec3 stationInEngine(int modelBody, const Vec3& p_BoS_B) const {
     const BodyPlacement& pl = placement_[modelBody];
-    return pl.p_EoBo_E + pl.R_EB * p_BoS_B;
+    return plus(pl.p_EoBo_E, times(pl.R_EB, p_BoS_B));
   }
   const std::vector<Vec3>& siteStations() const { return site_p_EoS_E_; }   // per Model site
   const Vec3& baseOrigin() const { return p_GoF0_G_; }
@@ -95,8 +95,8 @@ struct BodyScratch {
   Vec3 cw, cv;                  // velocity-product acceleration c_i
   Inertia IA;                   // articulated (ABA) or composite (CRBA) inertia
   Vec3 pn, pf;                  // bias force pA: v x* I v - applied force, then the children's pa
-  Vec3 Un, Uf;                  // U = IA S (revolute)
-  double D = 0, Dinv = 0, u = 0, tau = 0;
+  Vec3 Un, Uf;                  // U = IA S (revolute)            } not set for a leaf with a
+  double D = 0, Dinv = 0, u = 0, tau = 0;  // D = S^T U, u, tau  } LeafProjection: U, D there
   Vec3 aw, av;                  // spatial acceleration (apparent: gravity as -g of F0); the ABA
                                 // leaves it unset for leaves with a LeafProjection
   Vec3 fn, ff;                  // RNEA body force
