@@ -149,6 +149,18 @@ inline void stationPoint(const AbaModel& model, AbaData& data, int engine, const
   v_GS_G = times(d.R_GE, plus(d.v, cross(d.w, p_EoS_E)));
 }
 
+// After kinematics(): a vector given in G, in engine body i's axes (i = -1: the base).
+// R_GE^T = E_i E_parent ... E_root, so a body not yet placed takes the vector down its
+// chain, 9 multiply-adds a level, instead of placing the chain (36 a level).
+inline Vec3 inEngineAxes(const AbaModel& model, AbaData& data, int i, const Vec3& x_G) {
+  int top = 0;
+  int j = i;
+  for (; j >= 0 && !data.posed[j]; j = model.bodies()[j].parent) data.chain[top++] = j;
+  Vec3 x = j < 0 ? x_G : transposeTimes(data.body[j].R_GE, x_G);
+  while (top > 0) x = times(data.body[data.chain[--top]].X.E, x);
+  return x;
+}
+
 namespace detail {
 // An applied force on engine body i, about its origin: the bias force is v x* I v - f.
 inline void applyForce(BodyScratch& d, const Vec3& n_E, const Vec3& f_E) {
@@ -157,10 +169,8 @@ inline void applyForce(BodyScratch& d, const Vec3& n_E, const Vec3& f_E) {
 }
 inline void addStationForce(const AbaModel& model, AbaData& data, int engine, const Vec3& p_EoS_E, const Vec3& f_G) {
   if (engine < 0) return;  // carried by the base
-  placeInGround(model, data, engine);
-  BodyScratch& d = data.body[engine];
-  const Vec3 f_E = transposeTimes(d.R_GE, f_G);
-  applyForce(d, cross(p_EoS_E, f_E), f_E);
+  const Vec3 f_E = inEngineAxes(model, data, engine, f_G);
+  applyForce(data.body[engine], cross(p_EoS_E, f_E), f_E);
 }
 }  // namespace detail
 
@@ -188,10 +198,9 @@ inline void gatherLoads(const AbaModel& model, AbaData& data, const State& state
   const int root = model.rootEngineBody();
   if (root >= 0) {
     const Vec3 p_EoBo_E = model.placement(0).p_EoBo_E;
-    placeInGround(model, data, root);
-    BodyScratch& d = data.body[root];
-    const Vec3 f_E = transposeTimes(d.R_GE, loading.base_force_G);
-    detail::applyForce(d, plus(transposeTimes(d.R_GE, loading.base_moment_G), cross(p_EoBo_E, f_E)), f_E);
+    const Vec3 f_E = inEngineAxes(model, data, root, loading.base_force_G);
+    const Vec3 n_E = inEngineAxes(model, data, root, loading.base_moment_G);
+    detail::applyForce(data.body[root], plus(n_E, cross(p_EoBo_E, f_E)), f_E);
   }
   for (const StationForce& f : loading.station_forces)
     detail::addStationForce(model, data, model.placement(f.body).engine, model.stationInEngine(f.body, f.p_BoS_B), f.f_G);
