@@ -99,11 +99,22 @@ inline double kinematics(const AbaModel& model, AbaData& data, const State& stat
   return 0.5 * twiceT;
 }
 
+namespace detail {
+// Engine body i and its ancestors not yet placed in this call, into data.chain from i
+// upwards; returns their number, and in placed the nearest placed ancestor (-1: the base).
+inline int unplacedChain(const AbaModel& model, AbaData& data, int i, int& placed) {
+  int top = 0;
+  for (placed = i; placed >= 0 && !data.posed[placed]; placed = model.bodies()[placed].parent)
+    data.chain[top++] = placed;
+  return top;
+}
+}  // namespace detail
+
 // After kinematics(): R_GE and p_GoEo_G of engine body i (-1: the base, always placed)
 // and of its ancestors, each computed once per call.
 inline void placeInGround(const AbaModel& model, AbaData& data, int i) {
-  int top = 0;
-  for (int j = i; j >= 0 && !data.posed[j]; j = model.bodies()[j].parent) data.chain[top++] = j;
+  int placed;
+  int top = detail::unplacedChain(model, data, i, placed);
   while (top > 0) {
     const int j = data.chain[--top];
     const int p = model.bodies()[j].parent;
@@ -153,10 +164,9 @@ inline void stationPoint(const AbaModel& model, AbaData& data, int engine, const
 // R_GE^T = E_i E_parent ... E_root, so a body not yet placed takes the vector down its
 // chain, 9 multiply-adds a level, instead of placing the chain (36 a level).
 inline Vec3 inEngineAxes(const AbaModel& model, AbaData& data, int i, const Vec3& x_G) {
-  int top = 0;
-  int j = i;
-  for (; j >= 0 && !data.posed[j]; j = model.bodies()[j].parent) data.chain[top++] = j;
-  Vec3 x = j < 0 ? x_G : transposeTimes(data.body[j].R_GE, x_G);
+  int placed;
+  int top = detail::unplacedChain(model, data, i, placed);
+  Vec3 x = placed < 0 ? x_G : transposeTimes(data.body[placed].R_GE, x_G);
   while (top > 0) x = times(data.body[data.chain[--top]].X.E, x);
   return x;
 }

@@ -12,10 +12,11 @@ bool projectLeaf(const EngineBody& eb, LeafProjection& out) {
   out.D = I.Io(2, 2);
   if (!(out.D > 0) || !std::isfinite(out.D)) return false;
   out.Dinv = 1.0 / out.D;
-  out.Un = I.Io.col(2);
-  out.Uf = Vec3(-I.h.y(), I.h.x(), 0);
   Inertia Ia;
   Ia.setRigid(I);
+  // U = IA e_z, column 2, read as the general step reads it.
+  out.Un = Vec3(Ia.A[2], Ia.A[4], Ia.A[5]);
+  out.Uf = Vec3(Ia.H[6], Ia.H[7], Ia.H[8]);
   const double U[6] = {out.Un.x(), out.Un.y(), out.Un.z(), out.Uf.x(), out.Uf.y(), out.Uf.z()};
   for (int i = 0; i < 3; ++i)
     for (int j = i; j < 3; ++j) {
@@ -55,10 +56,8 @@ bool projectLeaf(const EngineBody& eb, LeafProjection& out) {
       for (int b = 0; b < 3; ++b)
         for (int e = 0; e < len[b]; ++e) K[n][b][e] += w[n] * Cp[b][e];
   }
-  for (int n = 0; n < 5; ++n)
-    for (int b = 0; b < 3; ++b)
-      for (int e = 0; e < (b == 1 ? 9 : 6); ++e)
-        if (!std::isfinite(K[n][b][e])) return false;
+  for (const Inertia& Kn : out.K)
+    if (!Kn.matrix().allFinite()) return false;
   for (int n = 0; n < 3; ++n)
     if (!out.Wn[n].allFinite() || !out.Wf[n].allFinite()) return false;
   return true;
