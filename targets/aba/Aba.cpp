@@ -13,6 +13,7 @@
 #include <limits>
 
 #include "targets/aba/Aba.h"
+#include "targets/aba/CpuVariants.h"
 #include "targets/aba/Passes.h"
 
 namespace footmbs::aba {
@@ -37,8 +38,15 @@ void sizeResult(const AbaModel& model, DynamicsResult& out) {
     out = makeResult(model);
 }
 
-// pA_parent += X^T pa.
-void addBiasToParent(const Transform& X, const Vec3& pan, const Vec3& paf, BodyScratch& parent) {
+// pA_parent += X^T pa (only its z moment for an only_U parent: (E^T n + r x E^T f)_z).
+void addBiasToParent(const Transform& X, const Vec3& pan, const Vec3& paf, bool only_U, BodyScratch& parent) {
+  if (only_U) {
+    const Mat3& E = X.E;
+    const double fx = E(0, 0) * paf[0] + E(1, 0) * paf[1] + E(2, 0) * paf[2];
+    const double fy = E(0, 1) * paf[0] + E(1, 1) * paf[1] + E(2, 1) * paf[2];
+    parent.pn.z() += E(0, 2) * pan[0] + E(1, 2) * pan[1] + E(2, 2) * pan[2] + X.r.x() * fy - X.r.y() * fx;
+    return;
+  }
   Vec3 tn, tf;
   X.applyTransposeForce(pan, paf, tn, tf);
   parent.pn = plus(parent.pn, tn);
@@ -47,10 +55,9 @@ void addBiasToParent(const Transform& X, const Vec3& pan, const Vec3& paf, BodyS
 
 // Pass 2 for a leaf with its projection precomputed (LeafProjection.h). U, D and Ia are
 // constants; pa = pA + Ia c + U D^-1 u = pA + I c - U D^-1 (U^T c - u), with I rigid.
-void leafInward(const EngineBody& eb, const LeafProjection& L, AbaData& data, int i) {
+void leafInward(const EngineBody& eb, const EngineBody& parent, const LeafProjection& L, AbaData& data, int i) {
   BodyScratch& d = data.body[i];
   d.u = d.tau - d.pn[2];  // U, D and D^-1 stay in L
-  if (eb.parent < 0) return;
   const RigidInertia& I = eb.I;
   const double hx = I.h[0], hy = I.h[1], hz = I.h[2], m = I.m;
   // I c = [Io cw + h x cv; m cv - h x cw] with c = (c0, c1, 0; c3, c4, 0).
@@ -62,8 +69,9 @@ void leafInward(const EngineBody& eb, const LeafProjection& L, AbaData& data, in
   const Vec3 pan(d.pn[0] + n[0] - Uc * L.Un[0], d.pn[1] + n[1] - Uc * L.Un[1], d.pn[2] + n[2] - Uc * L.Un[2]);
   const Vec3 paf(d.pf[0] + f[0] - Uc * L.Uf[0], d.pf[1] + f[1] - Uc * L.Uf[1], d.pf[2] + f[2]);
   BodyScratch& p = data.body[eb.parent];
-  addLeafProjection(L, data.cos_angle[i], data.sin_angle[i], p.IA);
-  addBiasToParent(d.X, pan, paf, p);
+  if (parent.only_U) addLeafProjectionColumn(L, data.cos_angle[i], data.sin_angle[i], p.Un, p.Uf);
+  else addLeafProjection(L, data.cos_angle[i], data.sin_angle[i], p.IA);
+  addBiasToParent(d.X, pan, paf, parent.only_U, p);
 }
 
 // Pass 2.
@@ -73,8 +81,15 @@ void articulatedInward(const AbaModel& model, AbaData& data) {
     const EngineBody& eb = bodies[i];
     BodyScratch& d = data.body[i];
     if (eb.type == Mobility::Free) continue;  // a root: solved in pass 3
+    if (eb.only_U) {  // U accumulated in pass 1 and by the children
+      d.D = d.Un[2];
+      d.u = d.tau - d.pn.z();
+      d.Dinv = 1.0 / d.D;
+      continue;  // its parent is the base
+    }
     if (eb.leaf_projection >= 0) {
-      leafInward(eb, model.leafProjections()[eb.leaf_projection], data, i);
+      if (eb.parent < 0) d.u = d.tau - d.pn[2];
+      else leafInward(eb, bodies[eb.parent], model.leafProjections()[eb.leaf_projection], data, i);
       continue;
     }
     const Inertia& IA = d.IA;
@@ -102,9 +117,10 @@ void articulatedInward(const AbaModel& model, AbaData& data) {
       paf[k] = d.pf[k] + IA.h(0, k) * c0 + IA.h(1, k) * c1 + IA.m(k, 0) * c3 + IA.m(k, 1) * c4 - Uc * d.Uf[k];
     }
     BodyScratch& p = data.body[eb.parent];
-    if (eb.degenerate) addTransformedInertia(d.X, IA, p.IA);  // S = 0: nothing projected out
+    if (bodies[eb.parent].only_U) addProjectedColumn(d.X, IA, d.Un, d.Uf, eb.degenerate ? 0.0 : d.Dinv, p.Un, p.Uf);
+    else if (eb.degenerate) addTransformedInertia(d.X, IA, p.IA);  // S = 0: nothing projected out
     else addProjectedInertia(d.X, IA, d.Dinv, p.IA);
-    addBiasToParent(d.X, pan, paf, p);
+    addBiasToParent(d.X, pan, paf, bodies[eb.parent].only_U, p);
   }
 }
 
@@ -153,23 +169,10 @@ void articulatedOutward(const AbaModel& model, AbaData& data, const Vec3& gravit
   }
 }
 
-// The whole computation after the input checks, compiled twice when GCC targets x86-64:
-// for the baseline instruction set and for x86-64-v3 (AVX2 + FMA), picked once at load
-// time by the CPU (an ifunc). flatten inlines every pass into each variant, so no
-// function compiled for one instruction set is shared with code compiled for the other.
-// Why: the passes are chains of scalar multiply-adds; with three-operand AVX and fused
-// multiply-add the same arithmetic takes about half the instructions (docs/performance.md).
-// FMA rounds a*b+c once instead of twice, so the two variants may differ in the last bit;
-// on one machine the result is always the same.
-#if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__) && !defined(FOOTMBS_NO_CLONES)
-#define FOOTMBS_CPU_VARIANTS __attribute__((target_clones("arch=x86-64-v3", "default"), flatten))
-#else
-#define FOOTMBS_CPU_VARIANTS
-#endif
-
-FOOTMBS_CPU_VARIANTS void articulatedBodyAlgorithm(const AbaModel& model, AbaData& data, const State& state,
-                                                   const Loading& loading, DynamicsResult& out) {
-  const double T = kinematics(model, data, state, &loading.base_motion, true);  // pass 1
+// The whole computation after the input checks.
+void articulatedBodyAlgorithm(const AbaModel& model, AbaData& data, const State& state, const Loading& loading,
+                              DynamicsResult& out) {
+  const double T = kinematics(model, data, state, &loading.base_motion, Bias::aba);  // pass 1
   gatherLoads(model, data, state, loading, true);
   baseAcceleration(data, loading);
   articulatedInward(model, data);
@@ -178,13 +181,64 @@ FOOTMBS_CPU_VARIANTS void articulatedBodyAlgorithm(const AbaModel& model, AbaDat
   out.potential_energy = potentialFromKinematics(model, data, state, loading);
 }
 
+// With GCC on x86-64 the computation is built three times: for x86-64-v4 (AVX-512), for
+// x86-64-v3 (AVX2 + FMA) and for the baseline; cpuVariants() lists those this CPU runs.
+// flatten inlines every pass into each build, so no function compiled for one
+// instruction set is shared with another. Why: the passes are chains of scalar
+// multiply-adds. Three-operand VEX and fused multiply-add take about half the
+// instructions of the baseline, and AVX-512's 32 vector registers spill less than
+// AVX2's 16 (docs/performance.md). FMA rounds a*b+c once instead of twice, so the
+// baseline may differ from the others in the last bits; a given build on a given CPU
+// always gives the same result.
+#if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__) && !defined(FOOTMBS_NO_CLONES)
+#define FOOTMBS_X86_BUILDS 1
+__attribute__((target("arch=x86-64-v4"), flatten)) void abaX86V4(const AbaModel& model, AbaData& data,
+                                                                   const State& state, const Loading& loading,
+                                                                   DynamicsResult& out) {
+  articulatedBodyAlgorithm(model, data, state, loading, out);
+}
+__attribute__((target("arch=x86-64-v3"), flatten)) void abaX86V3(const AbaModel& model, AbaData& data,
+                                                                   const State& state, const Loading& loading,
+                                                                   DynamicsResult& out) {
+  articulatedBodyAlgorithm(model, data, state, loading, out);
+}
+#endif
+
+#if defined(__GNUC__)
+__attribute__((flatten))
+#endif
+void abaBaseline(const AbaModel& model, AbaData& data, const State& state, const Loading& loading,
+                 DynamicsResult& out) {
+  articulatedBodyAlgorithm(model, data, state, loading, out);
+}
+
 }  // namespace
+
+const CpuVariantList& cpuVariants() {
+  static const CpuVariantList variants = [] {
+    CpuVariantList v;
+#ifdef FOOTMBS_X86_BUILDS
+    __builtin_cpu_init();
+    if (__builtin_cpu_supports("x86-64-v4")) v.item[v.count++] = {"x86-64-v4", abaX86V4};
+    if (__builtin_cpu_supports("x86-64-v3")) v.item[v.count++] = {"x86-64-v3", abaX86V3};
+#endif
+    v.item[v.count++] = {"baseline", abaBaseline};
+    return v;
+  }();
+  return variants;
+}
+
+void forwardDynamicsOn(const CpuVariant& variant, const AbaModel& model, AbaData& data, const State& state,
+                       const Loading& loading, DynamicsResult& out) {
+  checkInputs(model, state, &loading);
+  sizeResult(model, out);
+  variant.run(model, data, state, loading, out);
+}
 
 void forwardDynamics(const AbaModel& model, AbaData& data, const State& state, const Loading& loading,
                      DynamicsResult& out) {
-  checkInputs(model, state, &loading);
-  sizeResult(model, out);
-  articulatedBodyAlgorithm(model, data, state, loading, out);
+  static const CpuVariant& best = cpuVariants().front();
+  forwardDynamicsOn(best, model, data, state, loading, out);
 }
 
 }  // namespace footmbs::aba

@@ -34,6 +34,9 @@ struct EngineBody {
   bool degenerate = false;      // zero axis: S = 0, so D = 0 and q'' is not finite
   bool leaf = true;             // no engine body below: its articulated inertia is its rigid one
   int leaf_projection = -1;     // index into AbaModel::leafProjections(), or -1: the general step
+  // A revolute child of the base with the general step: nothing inward receives its
+  // projection, so pass 2 needs its IA only through U = IA S, accumulated in Un and Uf.
+  bool only_U = false;
   int joint = -1;               // Model joint index
   int qi = 0, vi = 0;           // offsets into q, v
   double stiffness = 0, damping = 0, q_rest = 0;
@@ -67,6 +70,8 @@ class AbaModel {
   const std::vector<Vec3>& siteStations() const { return site_p_EoS_E_; }   // per Model site
   const Vec3& baseOrigin() const { return p_GoF0_G_; }
   const std::vector<LeafProjection>& leafProjections() const { return leaf_projections_; }
+  // Per engine body, the index in q of its joint angle, or -1 (a free root).
+  const std::vector<int>& angleIndex() const { return angle_index_; }
   const RigidInertia& baseInertia() const { return base_inertia_; }  // all welded to ground, in F0
   // True if body 0 is welded to ground, the only base a prescribed motion may drive.
   bool weldedBase() const { return welded_base_; }
@@ -78,6 +83,7 @@ class AbaModel {
   std::vector<BodyPlacement> placement_;
   std::vector<Vec3> site_p_EoS_E_;
   std::vector<LeafProjection> leaf_projections_;
+  std::vector<int> angle_index_;
   Vec3 p_GoF0_G_ = Vec3::Zero();
   RigidInertia base_inertia_;
   bool welded_base_ = false;
@@ -93,8 +99,10 @@ struct BodyScratch {
   double g_dot_p_GoEo_G = 0;    // g . p_GoEo_G
   Vec3 w, v;                    // spatial velocity (engine frame)
   Vec3 cw, cv;                  // velocity-product acceleration c_i
-  Inertia IA;                   // articulated (ABA) or composite (CRBA) inertia
-  Vec3 pn, pf;                  // bias force pA: v x* I v - applied force, then the children's pa
+  Inertia IA;                   // articulated (ABA) or composite (CRBA) inertia; the ABA
+                                // leaves it unset for an only_U body
+  Vec3 pn, pf;                  // bias force pA: v x* I v - applied force, then the children's pa;
+                                // of an only_U body's pA only pn_z is kept
   Vec3 Un, Uf;                  // U = IA S (revolute)            } not set for a leaf with a
   double D = 0, Dinv = 0, u = 0, tau = 0;  // D = S^T U, u, tau  } LeafProjection: U, D there
   Vec3 aw, av;                  // spatial acceleration (apparent: gravity as -g of F0); the ABA
@@ -109,6 +117,7 @@ class AbaData {
   std::vector<BodyScratch> body;
   // The base F0 at this instant: velocity and apparent acceleration in F0 (= G axes).
   Vec3 base_w, base_v, base_aw, base_av;
+  bool base_moving = false;
   Mat3 base_R = Mat3::Identity();  // R_GF0, constant: F0 has G's axes
   // Joint angles (0 for free roots) and their sines and cosines, one per engine body.
   Eigen::VectorXd angle, sin_angle, cos_angle;

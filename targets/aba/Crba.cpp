@@ -37,7 +37,7 @@ void projectOnto(const EngineBody& ej, const BodyScratch& dj, const Vec3& Fn, co
 
 void massMatrix(const AbaModel& model, AbaData& data, const State& state, Eigen::MatrixXd& M) {
   checkInputs(model, state, nullptr);
-  kinematics(model, data, state, nullptr, false);
+  kinematics(model, data, state, nullptr, Bias::none);
   const auto& bodies = model.bodies();
   const int n = model.size();
   const int nv = model.model().nv;

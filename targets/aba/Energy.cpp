@@ -5,19 +5,19 @@ namespace footmbs::aba {
 
 double kineticEnergy(const AbaModel& model, AbaData& data, const State& state) {
   checkInputs(model, state, nullptr);
-  kinematics(model, data, state, nullptr, false);
+  kinematics(model, data, state, nullptr, Bias::none);
   return kineticFromKinematics(model, data);
 }
 
 double potentialEnergy(const AbaModel& model, AbaData& data, const State& state, const Loading& loading) {
   checkInputs(model, state, nullptr);
-  kinematics(model, data, state, nullptr, false);
+  kinematics(model, data, state, nullptr, Bias::none);
   return potentialFromKinematics(model, data, state, loading);
 }
 
 double mechanicalPower(const AbaModel& model, AbaData& data, const State& state, const Loading& loading) {
   checkInputs(model, state, &loading);
-  kinematics(model, data, state, &loading.base_motion, false);
+  kinematics(model, data, state, &loading.base_motion, Bias::none);
   // Springs are in V, so only tau and the dampers count among the joint loads. Every
   // applied force (station, base wrench, tissue, a free root's tau) is collected, with
   // its sign turned, in pn/pf started at zero.

@@ -64,36 +64,51 @@ inline void bodyVelocity(const AbaModel& model, AbaData& data, const State& stat
 
 }  // namespace detail
 
-// Featherstone's first outward pass (RBDA Table 7.1): X_i(q), v_i and c_i for every body;
-// with bias, also the velocity-product force p_i = v_i x* I_i v_i (gatherLoads() then
-// takes the applied forces off it) and IA_i = I_i where pass 2 needs an IA (every body
-// without a precomputed LeafProjection; the CRBA's composite inertias start from it too).
-// Returns the bodies' kinetic energy when bias is set (I v is at hand), else 0. The base
-// F0 moves with base->prescribed velocity, if any.
+// What the first outward pass computes beyond X_i, v_i and c_i.
+enum class Bias : std::uint8_t {
+  none,
+  rnea,  // p_i = v_i x* I_i v_i for every body
+  aba,   // p_i, and IA_i = I_i where pass 2 needs an IA (every body without a precomputed
+         // LeafProjection); for an only_U body just U_i = I_i S and the z moment of p_i
+};
+
+// Featherstone's first outward pass (RBDA Table 7.1): X_i(q), v_i and c_i for every body,
+// and the bias terms asked for (gatherLoads() then takes the applied forces off p_i).
+// Returns the bodies' kinetic energy with any bias (I v is at hand), else 0. The base F0
+// moves with base->prescribed velocity, if any.
 //
 // The pose in G (R_GE, p_GoEo_G) is left to placeInGround(), since only bodies that
 // carry an applied force need it; a free root's pose is set here, being its q.
 inline double kinematics(const AbaModel& model, AbaData& data, const State& state, const BaseMotion* base,
-                         bool bias) {
-  const bool moving = base && base->prescribed;
-  data.base_w = moving ? base->w_GB_G : Vec3::Zero();
-  data.base_v = moving ? base->v_GBo_G : Vec3::Zero();
+                         Bias bias) {
+  data.base_moving = base && base->prescribed;
+  data.base_w = data.base_moving ? base->w_GB_G : Vec3::Zero();
+  data.base_v = data.base_moving ? base->v_GBo_G : Vec3::Zero();
   const auto& bodies = model.bodies();
   const int n = model.size();
   std::fill(data.posed.begin(), data.posed.end(), std::uint8_t{0});
   // All angles first, in one branch-free batch the compiler vectorizes.
-  for (int i = 0; i < n; ++i) data.angle[i] = bodies[i].type == Mobility::Revolute ? state.q[bodies[i].qi] : 0.0;
+  const int* angle_q = model.angleIndex().data();
+  for (int i = 0; i < n; ++i) data.angle[i] = angle_q[i] >= 0 ? state.q[angle_q[i]] : 0.0;
   sinCosBatch(data.angle.data(), n, data.sin_angle.data(), data.cos_angle.data());
   double twiceT = 0;
   for (int i = 0; i < n; ++i) detail::bodyVelocity(model, data, state, i);
-  if (!bias) return 0;
+  if (bias == Bias::none) return 0;
   for (int i = 0; i < n; ++i) {
     const EngineBody& eb = bodies[i];
     BodyScratch& d = data.body[i];
-    if (eb.leaf_projection < 0) d.IA.setRigid(eb.I);
     Vec3 In, If;
     eb.I.apply(d.w, d.v, In, If);
     twiceT += dot(d.w, In) + dot(d.v, If);
+    if (bias == Bias::aba && eb.only_U) {
+      // U = I e_z (column 2 of [Io, h x; -h x, m 1]); pass 2 reads only pn_z of pA.
+      d.Un = Vec3(eb.I.Io(0, 2), eb.I.Io(1, 2), eb.I.Io(2, 2));
+      d.Uf = Vec3(-eb.I.h.y(), eb.I.h.x(), 0);
+      d.pn = Vec3(0, 0, d.w[0] * In[1] - d.w[1] * In[0] + d.v[0] * If[1] - d.v[1] * If[0]);
+      d.pf.setZero();
+      continue;
+    }
+    if (bias == Bias::aba && eb.leaf_projection < 0) d.IA.setRigid(eb.I);
     crossForce(d.w, d.v, In, If, d.pn, d.pf);
   }
   return 0.5 * twiceT;

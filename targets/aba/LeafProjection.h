@@ -41,6 +41,18 @@ inline void addLeafProjection(const LeafProjection& L, double c, double s, Inert
   for (int k = 0; k < 6; ++k) out.M[k] += K[0].M[k] + c * K[1].M[k] + s * K[2].M[k] + c2 * K[3].M[k] + s2 * K[4].M[k];
 }
 
+// (Un, Uf) += column 2 of X^T Ia X, for a parent that needs only U (EngineBody::only_U).
+inline void addLeafProjectionColumn(const LeafProjection& L, double c, double s, Vec3& Un, Vec3& Uf) {
+  const double c2 = (c - s) * (c + s), s2 = 2 * s * c;
+  const Inertia* K = L.K;
+  const int a[3] = {2, 4, 5};  // A(0,2), A(1,2), A(2,2) packed; H(2,j) = H[6 + j]
+  for (int j = 0; j < 3; ++j) {
+    const int e = a[j], h = 6 + j;
+    Un[j] += K[0].A[e] + c * K[1].A[e] + s * K[2].A[e] + c2 * K[3].A[e] + s2 * K[4].A[e];
+    Uf[j] += K[0].H[h] + c * K[1].H[h] + s * K[2].H[h] + c2 * K[3].H[h] + s2 * K[4].H[h];
+  }
+}
+
 // U^T a_i for a_i = X a_parent + c_i, from the parent's apparent acceleration.
 inline double leafUTransposeA(const LeafProjection& L, double c, double s, const Vec3& paw, const Vec3& pav,
                               const Vec3& cw, const Vec3& cv) {

@@ -17,7 +17,7 @@ void rnea(const AbaModel& model, AbaData& data, const State& state, const Eigen:
   if (qddot && qddot->size() != model.model().nv)
     throw std::invalid_argument("qddot has " + std::to_string(qddot->size()) + " entries; the model needs " +
                                 std::to_string(model.model().nv));
-  kinematics(model, data, state, &loading.base_motion, true);  // pn, pf = v x* I v
+  kinematics(model, data, state, &loading.base_motion, Bias::rnea);  // pn, pf = v x* I v
   gatherLoads(model, data, state, loading, false);
   baseAcceleration(data, loading);
   tau.resize(model.model().nv);

@@ -181,4 +181,27 @@ inline void addProjectedInertia(const Transform& X, const Inertia& IA, double Di
   detail::addShifted(X.r, A1, H1, M1, out);
 }
 
+// Column 2 of X^T Ia X with Ia = IA - U U^T k (k = D^-1, or 0 where S = 0 and nothing
+// is projected out), added to (Un, Uf): all that a parent needs whose IA enters pass 2
+// only through U = IA e_z (EngineBody::only_U). X^T Ia X e_z = X^T (Ia y) with y = X e_z,
+// the parent's axis in this body's coordinates: about 90 multiply-adds instead of the
+// whole transform's 230.
+inline void addProjectedColumn(const Transform& X, const Inertia& IA, const Vec3& U_n, const Vec3& U_f, double k,
+                               Vec3& Un, Vec3& Uf) {
+  const Mat3& E = X.E;
+  const double rx = X.r.x(), ry = X.r.y();
+  const Vec3 yw(E(0, 2), E(1, 2), E(2, 2));
+  // y's linear part, E (0 - r x e_z) = E (-r_y, r_x, 0).
+  const Vec3 yv(rx * E(0, 1) - ry * E(0, 0), rx * E(1, 1) - ry * E(1, 0), rx * E(2, 1) - ry * E(2, 0));
+  Vec3 zn, zf;
+  IA.apply(yw, yv, zn, zf);
+  const double g = (dot(U_n, yw) + dot(U_f, yv)) * k;
+  zn = Vec3(zn[0] - g * U_n[0], zn[1] - g * U_n[1], zn[2] - g * U_n[2]);
+  zf = Vec3(zf[0] - g * U_f[0], zf[1] - g * U_f[1], zf[2] - g * U_f[2]);
+  Vec3 on, of;
+  X.applyTransposeForce(zn, zf, on, of);
+  Un = plus(Un, on);
+  Uf = plus(Uf, of);
+}
+
 }  // namespace footmbs::aba

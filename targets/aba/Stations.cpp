@@ -11,7 +11,7 @@ void stationKinematics(const AbaModel& model, AbaData& data, const State& state,
   checkInputs(model, state, nullptr);
   if (body < 0 || body >= static_cast<int>(model.model().bodies.size()))
     throw std::invalid_argument("station on body " + std::to_string(body) + ": no such body");
-  kinematics(model, data, state, nullptr, false);
+  kinematics(model, data, state, nullptr, Bias::none);
   stationPoint(model, data, model.placement(body).engine, model.stationInEngine(body, p_BoS_B), p_GoS_G, v_GS_G);
 }
 

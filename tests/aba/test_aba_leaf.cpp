@@ -62,6 +62,11 @@ double worstLeafError(const aba::AbaModel& am, std::mt19937_64& rng, int& leaves
       const double scale = maxAbs(C);
       for (int e = 0; e < 6; ++e) worst = std::max({worst, std::abs(P.A[e] - C.A[e]) / scale, std::abs(P.M[e] - C.M[e]) / scale});
       for (int e = 0; e < 9; ++e) worst = std::max(worst, std::abs(P.H[e] - C.H[e]) / scale);
+      // The column alone, for a parent that keeps only U (EngineBody::only_U).
+      aba::Vec3 Un = aba::Vec3::Zero(), Uf = aba::Vec3::Zero();
+      aba::addLeafProjectionColumn(L, c, s, Un, Uf);
+      const double col[6] = {C.A[2], C.A[4], C.A[5], C.H[6], C.H[7], C.H[8]};
+      for (int e = 0; e < 6; ++e) worst = std::max(worst, std::abs((e < 3 ? Un[e] : Uf[e - 3]) - col[e]) / scale);
       // U^T a_i = (X^T U)^T a_parent + U^T c, checked through a_parent = unit vectors.
       const double wscale = std::max(Wn.norm(), Wf.norm());
       for (int e = 0; e < 6; ++e) {
@@ -78,7 +83,7 @@ double worstLeafError(const aba::AbaModel& am, std::mt19937_64& rng, int& leaves
 
 }  // namespace
 
-TEST_CASE("leaf projection: the polynomials reproduce X^T Ia X and X^T U at any angle") {
+TEST_CASE("leaf projection: the polynomials reproduce X^T Ia X, its column 2 and X^T U at any angle") {
   std::mt19937_64 rng(42);
   int leaves = 0;
   const Model foot = compileAnatomyFile("anatomy/scott-winter-1993.json");
