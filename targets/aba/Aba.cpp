@@ -7,7 +7,10 @@
 //   pass 3 (outward): a'_i = X a_parent + c_i, q''_i = D_i^-1 (u_i - U_i^T a'_i),
 //                     a_i = a'_i + S_i q''_i
 // Gravity enters as the apparent acceleration -g of the base (Featherstone 5.3), and a
-// free root is solved by its own 6x6 articulated inertia (RBDA ch. 9.3).
+// free root is solved by its own 6x6 articulated inertia (RBDA ch. 9.3). Two steps skip
+// what nothing reads, with the same algebra: a leaf's pass 2 is precomputed
+// (LeafProjection.h), and a revolute child of the base keeps of IA only U
+// (EngineBody::only_U), since nothing inward receives its projection.
 #include <Eigen/Cholesky>
 #include <cmath>
 #include <limits>

@@ -117,7 +117,6 @@ class AbaData {
   std::vector<BodyScratch> body;
   // The base F0 at this instant: velocity and apparent acceleration in F0 (= G axes).
   Vec3 base_w, base_v, base_aw, base_av;
-  bool base_moving = false;
   Mat3 base_R = Mat3::Identity();  // R_GF0, constant: F0 has G's axes
   // Joint angles (0 for free roots) and their sines and cosines, one per engine body.
   Eigen::VectorXd angle, sin_angle, cos_angle;

@@ -81,9 +81,9 @@ enum class Bias : std::uint8_t {
 // carry an applied force need it; a free root's pose is set here, being its q.
 inline double kinematics(const AbaModel& model, AbaData& data, const State& state, const BaseMotion* base,
                          Bias bias) {
-  data.base_moving = base && base->prescribed;
-  data.base_w = data.base_moving ? base->w_GB_G : Vec3::Zero();
-  data.base_v = data.base_moving ? base->v_GBo_G : Vec3::Zero();
+  const bool moving = base && base->prescribed;
+  data.base_w = moving ? base->w_GB_G : Vec3::Zero();
+  data.base_v = moving ? base->v_GBo_G : Vec3::Zero();
   const auto& bodies = model.bodies();
   const int n = model.size();
   std::fill(data.posed.begin(), data.posed.end(), std::uint8_t{0});
