@@ -56,11 +56,10 @@ void addBiasToParent(const Transform& X, const Vec3& pan, const Vec3& paf, bool 
   parent.pf = plus(parent.pf, tf);
 }
 
-// Pass 2 for a leaf with its projection precomputed (LeafProjection.h). U, D and Ia are
-// constants; pa = pA + Ia c + U D^-1 u = pA + I c - U D^-1 (U^T c - u), with I rigid.
+// Pass 2 for a leaf with its projection precomputed (LeafProjection.h), after u. U, D and
+// Ia are constants; pa = pA + Ia c + U D^-1 u = pA + I c - U D^-1 (U^T c - u), with I rigid.
 void leafInward(const EngineBody& eb, const EngineBody& parent, const LeafProjection& L, AbaData& data, int i) {
   BodyScratch& d = data.body[i];
-  d.u = d.tau - d.pn[2];  // U, D and D^-1 stay in L
   const RigidInertia& I = eb.I;
   const double hx = I.h[0], hy = I.h[1], hz = I.h[2], m = I.m;
   // I c = [Io cw + h x cv; m cv - h x cw] with c = (c0, c1, 0; c3, c4, 0).
@@ -91,8 +90,8 @@ void articulatedInward(const AbaModel& model, AbaData& data) {
       continue;  // its parent is the base
     }
     if (eb.leaf_projection >= 0) {
-      if (eb.parent < 0) d.u = d.tau - d.pn[2];
-      else leafInward(eb, bodies[eb.parent], model.leafProjections()[eb.leaf_projection], data, i);
+      d.u = d.tau - d.pn[2];  // U, D and D^-1 stay in the LeafProjection
+      if (eb.parent >= 0) leafInward(eb, bodies[eb.parent], model.leafProjections()[eb.leaf_projection], data, i);
       continue;
     }
     const Inertia& IA = d.IA;
@@ -102,8 +101,7 @@ void articulatedInward(const AbaModel& model, AbaData& data) {
       d.D = 0;
       d.u = d.tau;
     } else {
-      d.Un = Vec3(IA.A[2], IA.A[4], IA.A[5]);
-      d.Uf = Vec3(IA.H[6], IA.H[7], IA.H[8]);  // column 2 of H^T
+      IA.axisColumn(d.Un, d.Uf);
       d.D = IA.A[5];
       d.u = d.tau - d.pn.z();
     }

@@ -89,9 +89,10 @@ AbaModel::AbaModel(const Model& model) : model_(model) {
     eb.leaf_projection = static_cast<int>(leaf_projections_.size());
     leaf_projections_.push_back(L);
   }
-  for (EngineBody& eb : bodies_) angle_index_.push_back(eb.type == Mobility::Revolute ? eb.qi : -1);
-  for (EngineBody& eb : bodies_)
+  for (EngineBody& eb : bodies_) {
+    angle_index_.push_back(eb.type == Mobility::Revolute ? eb.qi : -1);
     eb.only_U = eb.type == Mobility::Revolute && eb.parent < 0 && !eb.degenerate && eb.leaf_projection < 0;
+  }
   for (const ContactSite& s : model_.sites) {
     if (s.body < 0 || s.body >= nb) throw std::invalid_argument("site " + s.name + ": body index out of range");
     site_p_EoS_E_.push_back(stationInEngine(s.body, s.p_BoS_B));

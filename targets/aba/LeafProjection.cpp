@@ -14,9 +14,7 @@ bool projectLeaf(const EngineBody& eb, LeafProjection& out) {
   out.Dinv = 1.0 / out.D;
   Inertia Ia;
   Ia.setRigid(I);
-  // U = IA e_z, column 2, read as the general step reads it.
-  out.Un = Vec3(Ia.A[2], Ia.A[4], Ia.A[5]);
-  out.Uf = Vec3(Ia.H[6], Ia.H[7], Ia.H[8]);
+  Ia.axisColumn(out.Un, out.Uf);  // U, read as the general step reads it
   const double U[6] = {out.Un.x(), out.Un.y(), out.Un.z(), out.Uf.x(), out.Uf.y(), out.Uf.z()};
   for (int i = 0; i < 3; ++i)
     for (int j = i; j < 3; ++j) {

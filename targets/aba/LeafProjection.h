@@ -45,9 +45,8 @@ inline void addLeafProjection(const LeafProjection& L, double c, double s, Inert
 inline void addLeafProjectionColumn(const LeafProjection& L, double c, double s, Vec3& Un, Vec3& Uf) {
   const double c2 = (c - s) * (c + s), s2 = 2 * s * c;
   const Inertia* K = L.K;
-  const int a[3] = {2, 4, 5};  // A(0,2), A(1,2), A(2,2) packed; H(2,j) = H[6 + j]
   for (int j = 0; j < 3; ++j) {
-    const int e = a[j], h = 6 + j;
+    const int e = sym(j, 2), h = 3 * 2 + j;  // A(j,2) and H(2,j), as Inertia::axisColumn
     Un[j] += K[0].A[e] + c * K[1].A[e] + s * K[2].A[e] + c2 * K[3].A[e] + s2 * K[4].A[e];
     Uf[j] += K[0].H[h] + c * K[1].H[h] + s * K[2].H[h] + c2 * K[3].H[h] + s2 * K[4].H[h];
   }

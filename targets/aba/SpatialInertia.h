@@ -32,6 +32,11 @@ struct Inertia {
   double a(int i, int j) const { return A[sym(i, j)]; }
   double h(int i, int j) const { return H[3 * i + j]; }
   double m(int i, int j) const { return M[sym(i, j)]; }
+  // I e_z, column 2 of [A H; H^T M]: U for a revolute joint in its engine frame.
+  void axisColumn(Vec3& n, Vec3& f) const {
+    n = Vec3(a(0, 2), a(1, 2), a(2, 2));
+    f = Vec3(h(2, 0), h(2, 1), h(2, 2));
+  }
 
   // A rigid body about its frame's origin: A = Io, H = h x (so that H v = h x v), M = m 1.
   void setRigid(const RigidInertia& I) {
