@@ -2,6 +2,11 @@
 // foot (without and with the sole tissue) and on random trees of growing size.
 // Registered by name so scripts/bench can put every engine and model in one table:
 // <engine>/<model>.
+//
+// The rows named after an engine time q'' alone, the work the peers' figures in
+// ../shared/NOTES.md measure (RBDL's ForwardDynamics, Simbody's set state +
+// realize(Acceleration)). The *_full rows time the call the verifier makes, which also
+// returns the hinge inertias and the energies.
 #include <benchmark/benchmark.h>
 
 #include <string>
@@ -21,19 +26,31 @@ void sinkResult(const DynamicsResult& r) {
   benchmark::ClobberMemory();
 }
 
+void sinkResult(const Eigen::VectorXd& qddot) {
+  benchmark::DoNotOptimize(qddot.data());
+  benchmark::ClobberMemory();
+}
+
 void setCounters(benchmark::State& st, const Workload& w) {
   st.counters["bodies"] = static_cast<double>(w.model.bodies.size());
   st.counters["dof"] = w.model.nv;
 }
 
-// Both of our paths share the model/data split and the signature.
-using OurForward = void (*)(const aba::AbaModel&, aba::AbaData&, const State&, const Loading&, DynamicsResult&);
+// Our paths share the model/data split and the signature; Out is DynamicsResult (the
+// full call) or Eigen::VectorXd (q'' alone).
+template <class Out>
+using OurForward = void (*)(const aba::AbaModel&, aba::AbaData&, const State&, const Loading&, Out&);
 
-template <OurForward forward>
+Eigen::VectorXd makeOut(const aba::AbaModel& model, const Eigen::VectorXd*) {
+  return Eigen::VectorXd::Zero(model.model().nv);
+}
+DynamicsResult makeOut(const aba::AbaModel& model, const DynamicsResult*) { return aba::makeResult(model); }
+
+template <class Out, OurForward<Out> forward>
 void ourForward(benchmark::State& st, const Workload& w, const std::vector<Loading>& loads) {
   const aba::AbaModel model(w.model);
   aba::AbaData data(model);
-  DynamicsResult out = aba::makeResult(model);
+  Out out = makeOut(model, static_cast<const Out*>(nullptr));
   std::size_t k = 0;
   for (auto _ : st) {
     const std::size_t i = w.index(k++);
@@ -43,14 +60,20 @@ void ourForward(benchmark::State& st, const Workload& w, const std::vector<Loadi
   setCounters(st, w);
 }
 
+template <bool full>
 void simbodyForward(benchmark::State& st, const Workload& w, const std::vector<Loading>& loads) {
   sim::SimbodyEngine engine(w.model);
   DynamicsResult out;
   std::size_t k = 0;
   for (auto _ : st) {
     const std::size_t i = w.index(k++);
-    engine.forward(w.states[i], loads[i], out);
-    sinkResult(out);
+    if constexpr (full) {
+      engine.forward(w.states[i], loads[i], out);
+      sinkResult(out);
+    } else {
+      engine.accelerations(w.states[i], loads[i], out.qddot);
+      sinkResult(out.qddot);
+    }
   }
   setCounters(st, w);
 }
@@ -59,9 +82,10 @@ void simbodyForward(benchmark::State& st, const Workload& w, const std::vector<L
 
 void registerForward() {
   using Fn = void (*)(benchmark::State&, const Workload&, const std::vector<Loading>&);
-  const std::pair<const char*, Fn> engines[] = {{"aba", ourForward<aba::forwardDynamics>},
-                                                 {"crba", ourForward<aba::crbaForwardDynamics>},
-                                                 {"simbody", simbodyForward}};
+  const std::pair<const char*, Fn> engines[] = {
+      {"aba", ourForward<Eigen::VectorXd, aba::accelerations>},
+      {"crba", ourForward<Eigen::VectorXd, aba::crbaAccelerations>},
+      {"simbody", simbodyForward<false>}};
   for (const auto& [name, fn] : engines) {
     const std::string engine = name;
     registerCase(engine + "/foot", [fn = fn](benchmark::State& st) { fn(st, defaultFoot(), defaultFoot().loads); });
@@ -71,6 +95,11 @@ void registerForward() {
       registerCase(engine + "/tree" + std::to_string(n),
                    [fn = fn, n](benchmark::State& st) { fn(st, randomTree(n), randomTree(n).loads); });
   }
+  const std::pair<const char*, Fn> full[] = {{"aba_full", ourForward<DynamicsResult, aba::forwardDynamics>},
+                                             {"simbody_full", simbodyForward<true>}};
+  for (const auto& [name, fn] : full)
+    registerCase(std::string(name) + "/foot",
+                 [fn = fn](benchmark::State& st) { fn(st, defaultFoot(), defaultFoot().loads); });
 }
 
 }  // namespace footmbs::bench

@@ -126,7 +126,7 @@ void articulatedInward(const AbaModel& model, AbaData& data) {
 }
 
 // Pass 3.
-void articulatedOutward(const AbaModel& model, AbaData& data, const Vec3& gravity_G, DynamicsResult& out) {
+void articulatedOutward(const AbaModel& model, AbaData& data, const Vec3& gravity_G, Eigen::VectorXd& qddot) {
   const EngineBody* bodies = model.bodies().data();
   const int n = model.size();
   for (int i = 0; i < n; ++i) {
@@ -145,9 +145,9 @@ void articulatedOutward(const AbaModel& model, AbaData& data, const Vec3& gravit
       // Back from apparent spatial acceleration in B to v' in G: add gravity, then
       // w x v turns the spatial linear part into the classical acceleration of Bo.
       const Mat3& R = d.R_GE;
-      out.qddot.segment<3>(eb.vi).noalias() = R * d.aw;
-      out.qddot.segment<3>(eb.vi + 3).noalias() = R * (d.av + d.w.cross(d.v));
-      out.qddot.segment<3>(eb.vi + 3) += gravity_G;
+      qddot.segment<3>(eb.vi).noalias() = R * d.aw;
+      qddot.segment<3>(eb.vi + 3).noalias() = R * (d.av + d.w.cross(d.v));
+      qddot.segment<3>(eb.vi + 3) += gravity_G;
       continue;
     }
     const Vec3& paw = eb.parent < 0 ? data.base_aw : data.body[eb.parent].aw;
@@ -156,8 +156,7 @@ void articulatedOutward(const AbaModel& model, AbaData& data, const Vec3& gravit
       const LeafProjection& L = model.leafProjections()[eb.leaf_projection];
       const double Ua = leafUTransposeA(L, data.cos_angle[i], data.sin_angle[i], paw, pav, d.cw, d.cv);
       d.qdd = (d.u - Ua) * L.Dinv;
-      out.qddot[eb.vi] = d.qdd;
-      out.hinge_inertia[eb.joint] = L.D;
+      qddot[eb.vi] = d.qdd;
       continue;
     }
     d.X.applyMotion(paw, pav, d.aw, d.av);
@@ -165,21 +164,33 @@ void articulatedOutward(const AbaModel& model, AbaData& data, const Vec3& gravit
     d.av = plus(d.av, d.cv);
     d.qdd = (d.u - dot(d.Un, d.aw) - dot(d.Uf, d.av)) * d.Dinv;
     if (!eb.degenerate) d.aw.z() += d.qdd;
-    out.qddot[eb.vi] = d.qdd;
-    out.hinge_inertia[eb.joint] = d.D;
+    qddot[eb.vi] = d.qdd;
   }
 }
 
-// The whole computation after the input checks.
+// After pass 2: D_i of every revolute joint (a leaf's is a constant of its projection).
+void hingeInertias(const AbaModel& model, const AbaData& data, Eigen::VectorXd& D) {
+  const EngineBody* bodies = model.bodies().data();
+  for (int i = 0; i < model.size(); ++i) {
+    const EngineBody& eb = bodies[i];
+    if (eb.type == Mobility::Free) continue;
+    D[eb.joint] = eb.leaf_projection >= 0 ? model.leafProjections()[eb.leaf_projection].D : data.body[i].D;
+  }
+}
+
+// The whole computation after the input checks: q'', and with `full` (whose qddot is
+// `qddot`) also the hinge inertias and the energies.
 void articulatedBodyAlgorithm(const AbaModel& model, AbaData& data, const State& state, const Loading& loading,
-                              DynamicsResult& out) {
+                              Eigen::VectorXd& qddot, DynamicsResult* full) {
   const double T = kinematics(model, data, state, &loading.base_motion, Bias::aba);  // pass 1
   gatherLoads(model, data, state, loading, true);
   baseAcceleration(data, loading);
   articulatedInward(model, data);
-  articulatedOutward(model, data, loading.gravity_G, out);
-  out.kinetic_energy = T + baseKinetic(model, data);
-  out.potential_energy = potentialFromKinematics(model, data, state, loading);
+  articulatedOutward(model, data, loading.gravity_G, qddot);
+  if (!full) return;
+  hingeInertias(model, data, full->hinge_inertia);
+  full->kinetic_energy = T + baseKinetic(model, data);
+  full->potential_energy = potentialFromKinematics(model, data, state, loading);
 }
 
 // With GCC on x86-64 the computation is built three times: for x86-64-v4 (AVX-512), for
@@ -195,13 +206,13 @@ void articulatedBodyAlgorithm(const AbaModel& model, AbaData& data, const State&
 #define FOOTMBS_X86_BUILDS 1
 __attribute__((target("arch=x86-64-v4"), flatten)) void abaX86V4(const AbaModel& model, AbaData& data,
                                                                    const State& state, const Loading& loading,
-                                                                   DynamicsResult& out) {
-  articulatedBodyAlgorithm(model, data, state, loading, out);
+                                                                   Eigen::VectorXd& qddot, DynamicsResult* full) {
+  articulatedBodyAlgorithm(model, data, state, loading, qddot, full);
 }
 __attribute__((target("arch=x86-64-v3"), flatten)) void abaX86V3(const AbaModel& model, AbaData& data,
                                                                    const State& state, const Loading& loading,
-                                                                   DynamicsResult& out) {
-  articulatedBodyAlgorithm(model, data, state, loading, out);
+                                                                   Eigen::VectorXd& qddot, DynamicsResult* full) {
+  articulatedBodyAlgorithm(model, data, state, loading, qddot, full);
 }
 #endif
 
@@ -209,8 +220,8 @@ __attribute__((target("arch=x86-64-v3"), flatten)) void abaX86V3(const AbaModel&
 __attribute__((flatten))
 #endif
 void abaBaseline(const AbaModel& model, AbaData& data, const State& state, const Loading& loading,
-                 DynamicsResult& out) {
-  articulatedBodyAlgorithm(model, data, state, loading, out);
+                 Eigen::VectorXd& qddot, DynamicsResult* full) {
+  articulatedBodyAlgorithm(model, data, state, loading, qddot, full);
 }
 
 }  // namespace
@@ -233,13 +244,26 @@ void forwardDynamicsOn(const CpuVariant& variant, const AbaModel& model, AbaData
                        const Loading& loading, DynamicsResult& out) {
   checkInputs(model, state, &loading);
   sizeResult(model, out);
-  variant.run(model, data, state, loading, out);
+  variant.run(model, data, state, loading, out.qddot, &out);
+}
+
+void accelerationsOn(const CpuVariant& variant, const AbaModel& model, AbaData& data, const State& state,
+                     const Loading& loading, Eigen::VectorXd& qddot) {
+  checkInputs(model, state, &loading);
+  if (qddot.size() != model.model().nv) qddot = Eigen::VectorXd::Zero(model.model().nv);
+  variant.run(model, data, state, loading, qddot, nullptr);
 }
 
 void forwardDynamics(const AbaModel& model, AbaData& data, const State& state, const Loading& loading,
                      DynamicsResult& out) {
   static const CpuVariant& best = cpuVariants().front();
   forwardDynamicsOn(best, model, data, state, loading, out);
+}
+
+void accelerations(const AbaModel& model, AbaData& data, const State& state, const Loading& loading,
+                   Eigen::VectorXd& qddot) {
+  static const CpuVariant& best = cpuVariants().front();
+  accelerationsOn(best, model, data, state, loading, qddot);
 }
 
 }  // namespace footmbs::aba

@@ -42,6 +42,13 @@ DynamicsResult makeResult(const AbaModel& model);
 void forwardDynamics(const AbaModel& model, AbaData& data, const State& state, const Loading& loading,
                      DynamicsResult& out);
 
+// q'' alone: forwardDynamics() without the hinge inertias and the energies, the work of
+// a forward-dynamics call as RBDL's ForwardDynamics, Pinocchio's aba() and Simbody's
+// realize(Acceleration) do it (and as bench/ compares them). qddot is resized to nv if it
+// is not; then nothing is allocated.
+void accelerations(const AbaModel& model, AbaData& data, const State& state, const Loading& loading,
+                   Eigen::VectorXd& qddot);
+
 // Joint-space inertia M (nv x nv) by CRBA.
 void massMatrix(const AbaModel& model, AbaData& data, const State& state, Eigen::MatrixXd& M);
 
@@ -54,6 +61,9 @@ void biasForces(const AbaModel& model, AbaData& data, const State& state, const 
 // when M is not positive definite.
 void crbaForwardDynamics(const AbaModel& model, AbaData& data, const State& state, const Loading& loading,
                          DynamicsResult& out);
+// Its q'' alone, as accelerations() for the ABA.
+void crbaAccelerations(const AbaModel& model, AbaData& data, const State& state, const Loading& loading,
+                       Eigen::VectorXd& qddot);
 
 // RNEA: the tau for which forwardDynamics(state, loads with that tau) gives qddot.
 // The tau of loadsWithoutTau is ignored; all its other loads count.

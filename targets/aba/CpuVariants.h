@@ -11,8 +11,9 @@ namespace footmbs::aba {
 
 struct CpuVariant {
   const char* name;  // "x86-64-v4", "x86-64-v3" or "baseline"
-  // The algorithm after forwardDynamics()'s input checks; use forwardDynamicsOn().
-  void (*run)(const AbaModel&, AbaData&, const State&, const Loading&, DynamicsResult&);
+  // The algorithm after the input checks: q'' into qddot, and with a DynamicsResult
+  // (whose qddot is that qddot) the rest of it. Use forwardDynamicsOn() or accelerationsOn().
+  void (*run)(const AbaModel&, AbaData&, const State&, const Loading&, Eigen::VectorXd& qddot, DynamicsResult* full);
 };
 
 // A fixed array, so that choosing a build allocates nothing (tests/aba/test_aba_alloc.cpp
@@ -33,5 +34,8 @@ const CpuVariantList& cpuVariants();
 // forwardDynamics() through the given build.
 void forwardDynamicsOn(const CpuVariant& variant, const AbaModel& model, AbaData& data, const State& state,
                        const Loading& loading, DynamicsResult& out);
+// accelerations() through the given build.
+void accelerationsOn(const CpuVariant& variant, const AbaModel& model, AbaData& data, const State& state,
+                     const Loading& loading, Eigen::VectorXd& qddot);
 
 }  // namespace footmbs::aba

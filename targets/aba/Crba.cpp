@@ -70,18 +70,23 @@ void massMatrix(const AbaModel& model, AbaData& data, const State& state, Eigen:
   }
 }
 
-void crbaForwardDynamics(const AbaModel& model, AbaData& data, const State& state, const Loading& loading,
-                         DynamicsResult& out) {
-  const int nv = model.model().nv;
-  if (out.qddot.size() != nv || out.hinge_inertia.size() != static_cast<Eigen::Index>(model.model().joints.size()))
-    out = makeResult(model);
+void crbaAccelerations(const AbaModel& model, AbaData& data, const State& state, const Loading& loading,
+                       Eigen::VectorXd& qddot) {
   massMatrix(model, data, state, data.M);
   biasForces(model, data, state, loading, data.h);
   data.rhs = -data.h;
   if (loading.tau.size() != 0) data.rhs += loading.tau;
   data.llt.compute(data.M);
-  if (data.llt.info() == Eigen::Success) out.qddot = data.llt.solve(data.rhs);
-  else out.qddot.setConstant(std::numeric_limits<double>::quiet_NaN());
+  if (data.llt.info() == Eigen::Success) qddot = data.llt.solve(data.rhs);
+  else qddot.setConstant(model.model().nv, std::numeric_limits<double>::quiet_NaN());
+}
+
+void crbaForwardDynamics(const AbaModel& model, AbaData& data, const State& state, const Loading& loading,
+                         DynamicsResult& out) {
+  if (out.qddot.size() != model.model().nv ||
+      out.hinge_inertia.size() != static_cast<Eigen::Index>(model.model().joints.size()))
+    out = makeResult(model);
+  crbaAccelerations(model, data, state, loading, out.qddot);
   out.hinge_inertia.setConstant(std::numeric_limits<double>::quiet_NaN());
   // biasForces() left the kinematics of this state and base motion in data.
   out.kinetic_energy = kineticFromKinematics(model, data);

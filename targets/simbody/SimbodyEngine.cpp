@@ -95,6 +95,15 @@ struct SimbodyEngine::Impl {
     return gather(q, sys.firstQ, &Joint::nq, &Joint::q_index, model.nq);
   }
 
+  // The state and loads set and realized through Acceleration; the caller reads what it
+  // needs and then clears the loading (sys.loads->setLoading(nullptr)).
+  SimbodySystem& realizeAcceleration(const State& state, const Loading& loading) {
+    SimbodySystem& sys = systemFor(loading);
+    apply(sys, state, loading);
+    sys.system.realize(sys.state, SimTK::Stage::Acceleration);
+    return sys;
+  }
+
   // D = H^T P H for each revolute joint, from Simbody's articulated body inertia P of
   // the child (about its origin, in G) and the hinge column H (also in G).
   Eigen::VectorXd hingeInertias(SimbodySystem& sys) const {
@@ -132,13 +141,17 @@ SimbodyEngine::~SimbodyEngine() = default;
 const Model& SimbodyEngine::model() const { return impl_->model; }
 
 void SimbodyEngine::forward(const State& state, const Loading& loading, DynamicsResult& out) {
-  SimbodySystem& sys = impl_->systemFor(loading);
-  impl_->apply(sys, state, loading);
-  sys.system.realize(sys.state, SimTK::Stage::Acceleration);
+  SimbodySystem& sys = impl_->realizeAcceleration(state, loading);
   out.qddot = impl_->modelSpeeds(sys, sys.state.getUDot());
   out.potential_energy = sys.system.calcPotentialEnergy(sys.state);
   out.hinge_inertia = impl_->hingeInertias(sys);
   out.kinetic_energy = sys.system.calcKineticEnergy(sys.state);
+  sys.loads->setLoading(nullptr);
+}
+
+void SimbodyEngine::accelerations(const State& state, const Loading& loading, Eigen::VectorXd& qddot) {
+  SimbodySystem& sys = impl_->realizeAcceleration(state, loading);
+  qddot = impl_->modelSpeeds(sys, sys.state.getUDot());
   sys.loads->setLoading(nullptr);
 }
 

@@ -56,6 +56,10 @@ public:
   // Non-finite results are returned as they are (the caller reports them).
   void forward(const State& state, const Loading& loading, DynamicsResult& out);
 
+  // q'' alone: set the state, realize(Acceleration), read u' (forward() without the
+  // hinge inertias and energies; what bench/ compares with the ABA's accelerations()).
+  void accelerations(const State& state, const Loading& loading, Eigen::VectorXd& qddot);
+
   // Generalized forces that produce `qddot` at `state` under `loading` (whose tau is
   // ignored), from Simbody's calcResidualForceIgnoringConstraints.
   Eigen::VectorXd inverseDynamics(const State& state, const Eigen::VectorXd& qddot, const Loading& loading);

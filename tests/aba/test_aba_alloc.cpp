@@ -45,8 +45,9 @@ namespace {
 
 int failures = 0;
 
-// n calls on prepared states and loads; returns the allocations they made.
-long allocationsOver(const Model& model, bool tissue, int n) {
+// n calls on prepared states and loads, of forwardDynamics() (full) or accelerations();
+// returns the allocations they made.
+long allocationsOver(const Model& model, bool tissue, int n, bool full = true) {
   const aba::AbaModel am(model);
   aba::AbaData ad(am);
   DynamicsResult out = aba::makeResult(am);
@@ -60,7 +61,8 @@ long allocationsOver(const Model& model, bool tissue, int n) {
   double sink = 0;
   const long before = g_allocations.load();
   for (int k = 0; k < n; ++k) {
-    aba::forwardDynamics(am, ad, states[k % 16], loads[k % 16], out);
+    if (full) aba::forwardDynamics(am, ad, states[k % 16], loads[k % 16], out);
+    else aba::accelerations(am, ad, states[k % 16], loads[k % 16], out.qddot);
     sink += out.qddot[0];
   }
   const long made = g_allocations.load() - before;
@@ -69,7 +71,7 @@ long allocationsOver(const Model& model, bool tissue, int n) {
 }
 
 void expectNone(const char* what, long made) {
-  std::printf("%-44s %ld allocations\n", what, made);
+  std::printf("%-52s %ld allocations\n", what, made);
   if (made != 0) ++failures;
 }
 
@@ -84,6 +86,9 @@ int main() {
   expectNone("random tree, free base, 100000 calls:", allocationsOver(test::randomTree(4, o), false, 100000));
   const Model foot = compileAnatomyFile(std::string(FOOTMBS_SOURCE_DIR) + "/anatomy/scott-winter-1993.json");
   expectNone("Scott & Winter foot, 100000 calls:", allocationsOver(foot, true, 100000));
+  expectNone("Scott & Winter foot, q'' alone, 100000 calls:", allocationsOver(foot, true, 100000, false));
+  expectNone("random tree, free base, q'' alone, 100000 calls:",
+             allocationsOver(test::randomTree(4, o), false, 100000, false));
   // The counter must see allocations at all, or the zeros above prove nothing.
   const long before = g_allocations.load();
   { const aba::AbaModel am(foot); aba::AbaData ad(am); }

@@ -22,7 +22,7 @@ void checkPaths(const Model& model, std::mt19937_64& rng, int n, bool tissue, Wo
   const aba::AbaModel am(model);
   aba::AbaData ad(am);
   DynamicsResult fd = aba::makeResult(am), cr = aba::makeResult(am);
-  Eigen::VectorXd tau, M_qdd;
+  Eigen::VectorXd tau, M_qdd, qddot;
   Eigen::MatrixXd M;
   for (int k = 0; k < n; ++k) {
     const State s = test::randomState(model, rng);
@@ -30,6 +30,11 @@ void checkPaths(const Model& model, std::mt19937_64& rng, int n, bool tissue, Wo
     aba::forwardDynamics(am, ad, s, L, fd);
     aba::crbaForwardDynamics(am, ad, s, L, cr);
     REQUIRE(aba::allFinite(fd));
+    // q'' alone (what bench/ times) is the full call's q'', bit for bit.
+    aba::accelerations(am, ad, s, L, qddot);
+    CHECK(qddot == fd.qddot);
+    aba::crbaAccelerations(am, ad, s, L, qddot);
+    CHECK(qddot == cr.qddot);
     if (model.nv == 0) continue;  // all welded: nothing moves, nothing to compare
     for (int i = 0; i < model.nv; ++i) {
       const double err = std::abs(fd.qddot[i] - cr.qddot[i]) / (1 + std::abs(cr.qddot[i]));

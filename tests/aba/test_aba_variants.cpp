@@ -19,12 +19,13 @@ struct Worst {
   double vs_crba = 0, vs_first = 0;
 };
 
-// n states and loads on one model, every build; q'' and energies.
+// n states and loads on one model, every build; q'' and energies, and q'' alone.
 void checkBuilds(const Model& model, std::mt19937_64& rng, int n, bool tissue, std::vector<Worst>& worst) {
   const auto& builds = aba::cpuVariants();
   const aba::AbaModel am(model);
   aba::AbaData ad(am);
   DynamicsResult first = aba::makeResult(am), r = aba::makeResult(am), cr = aba::makeResult(am);
+  Eigen::VectorXd qddot;  // accelerationsOn() sizes it
   for (int k = 0; k < n; ++k) {
     const State s = test::randomState(model, rng);
     const Loading L = tissue ? test::randomTissueLoading(model, s, rng) : test::randomLoading(model, rng);
@@ -33,6 +34,12 @@ void checkBuilds(const Model& model, std::mt19937_64& rng, int n, bool tissue, s
       aba::forwardDynamicsOn(builds[b], am, ad, s, L, b == 0 ? first : r);
       const DynamicsResult& out = b == 0 ? first : r;
       REQUIRE(aba::allFinite(out));
+      // q'' alone is the same computation without the extras: bit for bit.
+      aba::accelerationsOn(builds[b], am, ad, s, L, qddot);
+      for (int i = 0; i < model.nv; ++i)
+        if (!(qddot[i] == out.qddot[i]))
+          FAIL_CHECK(builds[b].name << ": " << model.name << " state " << k << " v[" << i << "]: accelerations "
+                                    << qddot[i] << " forwardDynamics " << out.qddot[i]);
       for (int i = 0; i < model.nv; ++i) {
         const double err = std::abs(out.qddot[i] - cr.qddot[i]) / (1 + std::abs(cr.qddot[i]));
         worst[b].vs_crba = std::max(worst[b].vs_crba, err);
@@ -55,6 +62,7 @@ void checkBuilds(const Model& model, std::mt19937_64& rng, int n, bool tissue, s
 }  // namespace
 
 TEST_CASE("every instruction-set build of the ABA agrees with CRBA+RNEA and with the others", "[aba][builds]") {
+  // (Each build's accelerations() is checked against its forwardDynamics() too.)
   const auto& builds = aba::cpuVariants();
   REQUIRE(builds.size() > 0);
   CHECK(std::string(builds.back().name) == "baseline");  // runs anywhere, so always listed

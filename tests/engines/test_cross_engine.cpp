@@ -32,7 +32,7 @@ void crossCheck(const Model& model, std::mt19937_64& rng, int n, bool tissue, Wo
   aba::AbaData ad(am);
   sim::SimbodyEngine se(model);
   DynamicsResult a = aba::makeResult(am), s;
-  Eigen::VectorXd tauRnea;
+  Eigen::VectorXd tauRnea, qddot;
   Eigen::MatrixXd Mcrba;
   for (int k = 0; k < n; ++k) {
     const State st = test::randomState(model, rng);
@@ -40,6 +40,8 @@ void crossCheck(const Model& model, std::mt19937_64& rng, int n, bool tissue, Wo
     aba::forwardDynamics(am, ad, st, L, a);
     se.forward(st, L, s);
     REQUIRE(aba::allFinite(a));
+    se.accelerations(st, L, qddot);  // q'' alone, as bench/ times it: the same u'
+    CHECK(qddot == s.qddot);
     ++worst.states;
     for (int i = 0; i < model.nv; ++i) {
       const double e = rel(a.qddot[i], s.qddot[i]);
