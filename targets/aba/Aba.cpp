@@ -56,10 +56,12 @@ void addBiasToParent(const Transform& X, const Vec3& pan, const Vec3& paf, bool 
   parent.pf = plus(parent.pf, tf);
 }
 
-// Pass 2 for a leaf with its projection precomputed (LeafProjection.h), after u. U, D and
-// Ia are constants; pa = pA + Ia c + U D^-1 u = pA + I c - U D^-1 (U^T c - u), with I rigid.
-void leafInward(const EngineBody& eb, const EngineBody& parent, const LeafProjection& L, AbaData& data, int i) {
+// Pass 2 for a leaf with its projection precomputed (LeafProjection.h). U, D and Ia are
+// constants; pa = pA + Ia c + U D^-1 u = pA + I c - U D^-1 (U^T c - u), with I rigid.
+template <bool parent_only_U>
+void leafInward(const EngineBody& eb, const LeafProjection& L, AbaData& data, int i) {
   BodyScratch& d = data.body[i];
+  d.u = d.tau - d.pn[2];  // U, D and D^-1 stay in the LeafProjection
   const RigidInertia& I = eb.I;
   const double hx = I.h[0], hy = I.h[1], hz = I.h[2], m = I.m;
   // I c = [Io cw + h x cv; m cv - h x cw] with c = (c0, c1, 0; c3, c4, 0).
@@ -71,99 +73,110 @@ void leafInward(const EngineBody& eb, const EngineBody& parent, const LeafProjec
   const Vec3 pan(d.pn[0] + n[0] - Uc * L.Un[0], d.pn[1] + n[1] - Uc * L.Un[1], d.pn[2] + n[2] - Uc * L.Un[2]);
   const Vec3 paf(d.pf[0] + f[0] - Uc * L.Uf[0], d.pf[1] + f[1] - Uc * L.Uf[1], d.pf[2] + f[2]);
   BodyScratch& p = data.body[eb.parent];
-  if (parent.only_U) addLeafProjectionColumn(L, data.cos_angle[i], data.sin_angle[i], p.Un, p.Uf);
+  if (parent_only_U) addLeafProjectionColumn(L, data.cos_angle[i], data.sin_angle[i], p.Un, p.Uf);
   else addLeafProjection(L, data.cos_angle[i], data.sin_angle[i], p.IA);
-  addBiasToParent(d.X, pan, paf, parent.only_U, p);
+  addBiasToParent(d.X, pan, paf, parent_only_U, p);
 }
 
-// Pass 2.
+// Pass 2's general step for a revolute body: U, D, u, and (unless its parent is the base,
+// which absorbs whatever reaches it) its projection and pa into the parent.
+enum class Parent : std::uint8_t { base, only_U, general };
+template <Parent parent>
+void generalInward(const EngineBody& eb, AbaData& data, int i) {
+  BodyScratch& d = data.body[i];
+  const Inertia& IA = d.IA;
+  if (eb.degenerate) {
+    d.Un.setZero();
+    d.Uf.setZero();
+    d.D = 0;
+    d.u = d.tau;
+  } else {
+    IA.axisColumn(d.Un, d.Uf);
+    d.D = IA.A[5];
+    d.u = d.tau - d.pn.z();
+  }
+  d.Dinv = 1.0 / d.D;  // D = 0 (massless tip, zero axis) gives Inf/NaN on purpose
+  if (parent == Parent::base) return;
+  // pa = pA + Ia c + U D^-1 u, with Ia c = IA c - U D^-1 (U^T c). c's z entries are
+  // zero (c = v x e_z q'), so only columns 0 and 1 of IA enter.
+  const double c0 = d.cw.x(), c1 = d.cw.y(), c3 = d.cv.x(), c4 = d.cv.y();
+  const double Uc = (d.Un.x() * c0 + d.Un.y() * c1 + d.Uf.x() * c3 + d.Uf.y() * c4 - d.u) * d.Dinv;
+  Vec3 pan, paf;
+  #pragma GCC unroll 9
+  for (int k = 0; k < 3; ++k) {
+    pan[k] = d.pn[k] + IA.a(k, 0) * c0 + IA.a(k, 1) * c1 + IA.h(k, 0) * c3 + IA.h(k, 1) * c4 - Uc * d.Un[k];
+    paf[k] = d.pf[k] + IA.h(0, k) * c0 + IA.h(1, k) * c1 + IA.m(k, 0) * c3 + IA.m(k, 1) * c4 - Uc * d.Uf[k];
+  }
+  BodyScratch& p = data.body[eb.parent];
+  if (parent == Parent::only_U) addProjectedColumn(d.X, IA, d.Un, d.Uf, eb.degenerate ? 0.0 : d.Dinv, p.Un, p.Uf);
+  else if (eb.degenerate) addTransformedInertia(d.X, IA, p.IA);  // S = 0: nothing projected out
+  else addProjectedInertia(d.X, IA, d.Dinv, p.IA);
+  addBiasToParent(d.X, pan, paf, parent == Parent::only_U, p);
+}
+
+// Pass 2, in StepOrder's order. A free root is solved in pass 3.
 void articulatedInward(const AbaModel& model, AbaData& data) {
   const EngineBody* bodies = model.bodies().data();
-  for (int i = model.size() - 1; i >= 0; --i) {
-    const EngineBody& eb = bodies[i];
+  const LeafProjection* leaves = model.leafProjections().data();
+  const StepOrder& order = model.steps();
+  for (int i : order.leaves_under_general) leafInward<false>(bodies[i], leaves[bodies[i].leaf_projection], data, i);
+  for (int i : order.leaves_under_only_U) leafInward<true>(bodies[i], leaves[bodies[i].leaf_projection], data, i);
+  for (int i : order.leaves_on_base) data.body[i].u = data.body[i].tau - data.body[i].pn[2];
+  for (int i : order.general_under_general) generalInward<Parent::general>(bodies[i], data, i);
+  for (int i : order.general_under_only_U) generalInward<Parent::only_U>(bodies[i], data, i);
+  for (int i : order.general_on_base) generalInward<Parent::base>(bodies[i], data, i);
+  for (int i : order.only_U) {  // U accumulated in pass 1 and by the children
     BodyScratch& d = data.body[i];
-    if (eb.type == Mobility::Free) continue;  // a root: solved in pass 3
-    if (eb.only_U) {  // U accumulated in pass 1 and by the children
-      d.D = d.Un[2];
-      d.u = d.tau - d.pn.z();
-      d.Dinv = 1.0 / d.D;
-      continue;  // its parent is the base
-    }
-    if (eb.leaf_projection >= 0) {
-      d.u = d.tau - d.pn[2];  // U, D and D^-1 stay in the LeafProjection
-      if (eb.parent >= 0) leafInward(eb, bodies[eb.parent], model.leafProjections()[eb.leaf_projection], data, i);
-      continue;
-    }
-    const Inertia& IA = d.IA;
-    if (eb.degenerate) {
-      d.Un.setZero();
-      d.Uf.setZero();
-      d.D = 0;
-      d.u = d.tau;
-    } else {
-      IA.axisColumn(d.Un, d.Uf);
-      d.D = IA.A[5];
-      d.u = d.tau - d.pn.z();
-    }
-    d.Dinv = 1.0 / d.D;  // D = 0 (massless tip, zero axis) gives Inf/NaN on purpose
-    if (eb.parent < 0) continue;  // the base absorbs whatever reaches it
-    // pa = pA + Ia c + U D^-1 u, with Ia c = IA c - U D^-1 (U^T c). c's z entries are
-    // zero (c = v x e_z q'), so only columns 0 and 1 of IA enter.
-    const double c0 = d.cw.x(), c1 = d.cw.y(), c3 = d.cv.x(), c4 = d.cv.y();
-    const double Uc = (d.Un.x() * c0 + d.Un.y() * c1 + d.Uf.x() * c3 + d.Uf.y() * c4 - d.u) * d.Dinv;
-    Vec3 pan, paf;
-    #pragma GCC unroll 9
-    for (int k = 0; k < 3; ++k) {
-      pan[k] = d.pn[k] + IA.a(k, 0) * c0 + IA.a(k, 1) * c1 + IA.h(k, 0) * c3 + IA.h(k, 1) * c4 - Uc * d.Un[k];
-      paf[k] = d.pf[k] + IA.h(0, k) * c0 + IA.h(1, k) * c1 + IA.m(k, 0) * c3 + IA.m(k, 1) * c4 - Uc * d.Uf[k];
-    }
-    BodyScratch& p = data.body[eb.parent];
-    if (bodies[eb.parent].only_U) addProjectedColumn(d.X, IA, d.Un, d.Uf, eb.degenerate ? 0.0 : d.Dinv, p.Un, p.Uf);
-    else if (eb.degenerate) addTransformedInertia(d.X, IA, p.IA);  // S = 0: nothing projected out
-    else addProjectedInertia(d.X, IA, d.Dinv, p.IA);
-    addBiasToParent(d.X, pan, paf, bodies[eb.parent].only_U, p);
+    d.D = d.Un[2];
+    d.u = d.tau - d.pn.z();
+    d.Dinv = 1.0 / d.D;
   }
 }
 
-// Pass 3.
+// Pass 3 for a free root, by its own 6x6 articulated inertia.
+void freeRootOutward(const EngineBody& eb, BodyScratch& d, const Vec3& gravity_G, Eigen::VectorXd& qddot) {
+  const Eigen::Matrix<double, 6, 6> IA = d.IA.matrix();
+  Eigen::Matrix<double, 6, 1> p;
+  p << d.pn, d.pf;
+  const Eigen::LDLT<Eigen::Matrix<double, 6, 6>> ldlt(IA);
+  Eigen::Matrix<double, 6, 1> a = ldlt.solve(-p);
+  if (ldlt.info() != Eigen::Success || !ldlt.isPositive() || ldlt.vectorD().minCoeff() <= 0)
+    a.setConstant(std::numeric_limits<double>::quiet_NaN());
+  d.aw = a.head<3>();
+  d.av = a.tail<3>();
+  // Back from apparent spatial acceleration in B to v' in G: add gravity, then
+  // w x v turns the spatial linear part into the classical acceleration of Bo.
+  const Mat3& R = d.R_GE;
+  qddot.segment<3>(eb.vi).noalias() = R * d.aw;
+  qddot.segment<3>(eb.vi + 3).noalias() = R * (d.av + d.w.cross(d.v));
+  qddot.segment<3>(eb.vi + 3) += gravity_G;
+}
+
+// Pass 3, in StepOrder's order: free roots, then every other body after its parent.
 void articulatedOutward(const AbaModel& model, AbaData& data, const Vec3& gravity_G, Eigen::VectorXd& qddot) {
   const EngineBody* bodies = model.bodies().data();
-  const int n = model.size();
-  for (int i = 0; i < n; ++i) {
+  const StepOrder& order = model.steps();
+  for (int i : order.free_roots) freeRootOutward(bodies[i], data.body[i], gravity_G, qddot);
+  for (int i : order.outward_general) {
     const EngineBody& eb = bodies[i];
     BodyScratch& d = data.body[i];
-    if (eb.type == Mobility::Free) {
-      const Eigen::Matrix<double, 6, 6> IA = d.IA.matrix();
-      Eigen::Matrix<double, 6, 1> p;
-      p << d.pn, d.pf;
-      const Eigen::LDLT<Eigen::Matrix<double, 6, 6>> ldlt(IA);
-      Eigen::Matrix<double, 6, 1> a = ldlt.solve(-p);
-      if (ldlt.info() != Eigen::Success || !ldlt.isPositive() || ldlt.vectorD().minCoeff() <= 0)
-        a.setConstant(std::numeric_limits<double>::quiet_NaN());
-      d.aw = a.head<3>();
-      d.av = a.tail<3>();
-      // Back from apparent spatial acceleration in B to v' in G: add gravity, then
-      // w x v turns the spatial linear part into the classical acceleration of Bo.
-      const Mat3& R = d.R_GE;
-      qddot.segment<3>(eb.vi).noalias() = R * d.aw;
-      qddot.segment<3>(eb.vi + 3).noalias() = R * (d.av + d.w.cross(d.v));
-      qddot.segment<3>(eb.vi + 3) += gravity_G;
-      continue;
-    }
     const Vec3& paw = eb.parent < 0 ? data.base_aw : data.body[eb.parent].aw;
     const Vec3& pav = eb.parent < 0 ? data.base_av : data.body[eb.parent].av;
-    if (eb.leaf_projection >= 0) {  // no child needs a_i
-      const LeafProjection& L = model.leafProjections()[eb.leaf_projection];
-      const double Ua = leafUTransposeA(L, data.cos_angle[i], data.sin_angle[i], paw, pav, d.cw, d.cv);
-      d.qdd = (d.u - Ua) * L.Dinv;
-      qddot[eb.vi] = d.qdd;
-      continue;
-    }
     d.X.applyMotion(paw, pav, d.aw, d.av);
     d.aw = plus(d.aw, d.cw);
     d.av = plus(d.av, d.cv);
     d.qdd = (d.u - dot(d.Un, d.aw) - dot(d.Uf, d.av)) * d.Dinv;
     if (!eb.degenerate) d.aw.z() += d.qdd;
+    qddot[eb.vi] = d.qdd;
+  }
+  for (int i : order.outward_leaves) {  // no child needs a_i
+    const EngineBody& eb = bodies[i];
+    BodyScratch& d = data.body[i];
+    const Vec3& paw = eb.parent < 0 ? data.base_aw : data.body[eb.parent].aw;
+    const Vec3& pav = eb.parent < 0 ? data.base_av : data.body[eb.parent].av;
+    const LeafProjection& L = model.leafProjections()[eb.leaf_projection];
+    const double Ua = leafUTransposeA(L, data.cos_angle[i], data.sin_angle[i], paw, pav, d.cw, d.cv);
+    d.qdd = (d.u - Ua) * L.Dinv;
     qddot[eb.vi] = d.qdd;
   }
 }

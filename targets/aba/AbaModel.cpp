@@ -93,6 +93,25 @@ AbaModel::AbaModel(const Model& model) : model_(model) {
     angle_index_.push_back(eb.type == Mobility::Revolute ? eb.qi : -1);
     eb.only_U = eb.type == Mobility::Revolute && eb.parent < 0 && !eb.degenerate && eb.leaf_projection < 0;
   }
+  for (int i = size() - 1; i >= 0; --i) {
+    const EngineBody& eb = bodies_[i];
+    const bool under_only_U = eb.parent >= 0 && bodies_[eb.parent].only_U;
+    if (eb.type == Mobility::Free) steps_.free_roots.push_back(i);
+    else if (eb.only_U) steps_.only_U.push_back(i);
+    else if (eb.leaf_projection >= 0)
+      (eb.parent < 0 ? steps_.leaves_on_base : under_only_U ? steps_.leaves_under_only_U : steps_.leaves_under_general)
+          .push_back(i);
+    else
+      (eb.parent < 0 ? steps_.general_on_base : under_only_U ? steps_.general_under_only_U
+                                                             : steps_.general_under_general)
+          .push_back(i);
+  }
+  for (int i = 0; i < size(); ++i) {
+    const EngineBody& eb = bodies_[i];
+    if (eb.type == Mobility::Free || (!eb.only_U && eb.leaf_projection < 0)) steps_.with_IA.push_back(i);
+    if (eb.type == Mobility::Free) continue;
+    (eb.leaf_projection >= 0 ? steps_.outward_leaves : steps_.outward_general).push_back(i);
+  }
   for (const ContactSite& s : model_.sites) {
     if (s.body < 0 || s.body >= nb) throw std::invalid_argument("site " + s.name + ": body index out of range");
     site_p_EoS_E_.push_back(stationInEngine(s.body, s.p_BoS_B));

@@ -52,6 +52,26 @@ struct BodyPlacement {
   Vec3 p_EoBo_E = Vec3::Zero();
 };
 
+// The ABA's steps grouped by kind (Aba.cpp), each list in an order that keeps pass 2's
+// and pass 3's dependencies, so that each pass runs a few loops whose bodies do not
+// branch on the kind of step. In pass 2 every body must have received all its
+// children's projections before its own step: leaves have no children, a general body's
+// children are leaves or general bodies of higher index, and an only_U body is a child
+// of the base. Pass 3 needs the parent's acceleration, so it runs in the opposite order.
+struct StepOrder {
+  std::vector<int> free_roots;                 // solved by their own 6x6 in pass 3
+  std::vector<int> leaves_under_general;       // with a LeafProjection, by parent kind
+  std::vector<int> leaves_under_only_U;
+  std::vector<int> leaves_on_base;
+  std::vector<int> general_under_general;      // the general step, decreasing index
+  std::vector<int> general_under_only_U;
+  std::vector<int> general_on_base;
+  std::vector<int> only_U;
+  std::vector<int> with_IA;                    // pass 1 sets IA = I: free roots and general bodies
+  std::vector<int> outward_general;            // pass 3: every non-leaf revolute body, increasing index
+  std::vector<int> outward_leaves;             // pass 3: every body with a LeafProjection
+};
+
 class AbaModel {
  public:
   // Throws std::invalid_argument for a model the engine cannot represent (a free joint
@@ -72,6 +92,7 @@ class AbaModel {
   const std::vector<LeafProjection>& leafProjections() const { return leaf_projections_; }
   // Per engine body, the index in q of its joint angle, or -1 (a free root).
   const std::vector<int>& angleIndex() const { return angle_index_; }
+  const StepOrder& steps() const { return steps_; }
   const RigidInertia& baseInertia() const { return base_inertia_; }  // all welded to ground, in F0
   // True if body 0 is welded to ground, the only base a prescribed motion may drive.
   bool weldedBase() const { return welded_base_; }
@@ -84,6 +105,7 @@ class AbaModel {
   std::vector<Vec3> site_p_EoS_E_;
   std::vector<LeafProjection> leaf_projections_;
   std::vector<int> angle_index_;
+  StepOrder steps_;
   Vec3 p_GoF0_G_ = Vec3::Zero();
   RigidInertia base_inertia_;
   bool welded_base_ = false;

@@ -62,6 +62,28 @@ inline void bodyVelocity(const AbaModel& model, AbaData& data, const State& stat
   d.cv = Vec3(d.v[1] * qd, -d.v[0] * qd, 0);
 }
 
+// p_i = v_i x* I_i v_i (and with_IA: IA_i = I_i); returns v_i . I_i v_i.
+template <bool with_IA>
+inline double biasForce(const EngineBody& eb, BodyScratch& d) {
+  Vec3 In, If;
+  eb.I.apply(d.w, d.v, In, If);
+  if (with_IA) d.IA.setRigid(eb.I);
+  crossForce(d.w, d.v, In, If, d.pn, d.pf);
+  return dot(d.w, In) + dot(d.v, If);
+}
+
+// An only_U body's U = I e_z (column 2 of [Io, h x; -h x, m 1]) and, since pass 2 reads
+// only pn_z of its pA, just that; returns v_i . I_i v_i.
+inline double onlyUBias(const EngineBody& eb, BodyScratch& d) {
+  Vec3 In, If;
+  eb.I.apply(d.w, d.v, In, If);
+  d.Un = Vec3(eb.I.Io(0, 2), eb.I.Io(1, 2), eb.I.Io(2, 2));
+  d.Uf = Vec3(-eb.I.h.y(), eb.I.h.x(), 0);
+  d.pn = Vec3(0, 0, d.w[0] * In[1] - d.w[1] * In[0] + d.v[0] * If[1] - d.v[1] * If[0]);
+  d.pf.setZero();
+  return dot(d.w, In) + dot(d.v, If);
+}
+
 }  // namespace detail
 
 // What the first outward pass computes beyond X_i, v_i and c_i.
@@ -91,26 +113,17 @@ inline double kinematics(const AbaModel& model, AbaData& data, const State& stat
   const int* angle_q = model.angleIndex().data();
   for (int i = 0; i < n; ++i) data.angle[i] = angle_q[i] >= 0 ? state.q[angle_q[i]] : 0.0;
   sinCosBatch(data.angle.data(), n, data.sin_angle.data(), data.cos_angle.data());
-  double twiceT = 0;
   for (int i = 0; i < n; ++i) detail::bodyVelocity(model, data, state, i);
   if (bias == Bias::none) return 0;
-  for (int i = 0; i < n; ++i) {
-    const EngineBody& eb = bodies[i];
-    BodyScratch& d = data.body[i];
-    Vec3 In, If;
-    eb.I.apply(d.w, d.v, In, If);
-    twiceT += dot(d.w, In) + dot(d.v, If);
-    if (bias == Bias::aba && eb.only_U) {
-      // U = I e_z (column 2 of [Io, h x; -h x, m 1]); pass 2 reads only pn_z of pA.
-      d.Un = Vec3(eb.I.Io(0, 2), eb.I.Io(1, 2), eb.I.Io(2, 2));
-      d.Uf = Vec3(-eb.I.h.y(), eb.I.h.x(), 0);
-      d.pn = Vec3(0, 0, d.w[0] * In[1] - d.w[1] * In[0] + d.v[0] * If[1] - d.v[1] * If[0]);
-      d.pf.setZero();
-      continue;
-    }
-    if (bias == Bias::aba && eb.leaf_projection < 0) d.IA.setRigid(eb.I);
-    crossForce(d.w, d.v, In, If, d.pn, d.pf);
+  double twiceT = 0;
+  if (bias == Bias::rnea) {
+    for (int i = 0; i < n; ++i) twiceT += detail::biasForce<false>(bodies[i], data.body[i]);
+    return 0.5 * twiceT;
   }
+  const StepOrder& order = model.steps();
+  for (int i : order.with_IA) twiceT += detail::biasForce<true>(bodies[i], data.body[i]);
+  for (int i : order.outward_leaves) twiceT += detail::biasForce<false>(bodies[i], data.body[i]);
+  for (int i : order.only_U) twiceT += detail::onlyUBias(bodies[i], data.body[i]);
   return 0.5 * twiceT;
 }
 
