@@ -110,6 +110,7 @@ AbaModel::AbaModel(const Model& model) : model_(model) {
     const EngineBody& eb = bodies_[i];
     if (eb.type == Mobility::Free || (!eb.only_U && eb.leaf_projection < 0)) steps_.with_IA.push_back(i);
     if (eb.type == Mobility::Free) continue;
+    steps_.revolute.push_back(i);
     (eb.leaf_projection >= 0 ? steps_.outward_leaves : steps_.outward_general).push_back(i);
   }
   for (const ContactSite& s : model_.sites) {
@@ -130,6 +131,8 @@ AbaData::AbaData(const AbaModel& model)
       M(model.model().nv, model.model().nv),
       h(model.model().nv),
       rhs(model.model().nv),
-      llt(model.model().nv) {}
+      llt(model.model().nv) {
+  for (int i : model.steps().revolute) body[i].X.r = model.bodies()[i].r;
+}
 
 }  // namespace footmbs::aba

@@ -60,6 +60,7 @@ struct BodyPlacement {
 // of the base. Pass 3 needs the parent's acceleration, so it runs in the opposite order.
 struct StepOrder {
   std::vector<int> free_roots;                 // solved by their own 6x6 in pass 3
+  std::vector<int> revolute;                   // every other body, increasing index (pass 1)
   std::vector<int> leaves_under_general;       // with a LeafProjection, by parent kind
   std::vector<int> leaves_under_only_U;
   std::vector<int> leaves_on_base;
@@ -114,7 +115,8 @@ class AbaModel {
 
 // Per-body scratch of all three algorithms.
 struct BodyScratch {
-  Transform X;                  // X_{i <- parent}
+  Transform X;                  // X_{i <- parent}; a revolute body's r is its constant joint
+                                // point, set by AbaData's constructor
   Mat3 R_GE;                    // orientation in G    } set by placeInGround(), on demand
   Vec3 p_GoEo_G;                // origin in G         }
   Vec3 g_E;                     // gravity in the engine frame (potential energy)

@@ -23,30 +23,33 @@ inline Mat3 freeRotation(const State& state, int qi) {
 
 namespace detail {
 
-// Body i's X_i(q), v_i and c_i = v_i x S q', its parent's v already known.
-inline void bodyVelocity(const AbaModel& model, AbaData& data, const State& state, int i) {
+// A free root's X_i(q) and v_i (c_i = 0); its pose in G is its q.
+inline void freeRootVelocity(const AbaModel& model, AbaData& data, const State& state, int i) {
+  const EngineBody& eb = model.bodies()[i];
+  BodyScratch& d = data.body[i];
+  const Mat3 R_GB = freeRotation(state, eb.qi);
+  const Vec3 p_GoBo_G = state.q.segment<3>(eb.qi + 4);
+  d.X.E = R_GB.transpose();
+  d.X.r = p_GoBo_G - model.baseOrigin();
+  d.R_GE = R_GB;
+  d.p_GoEo_G = p_GoBo_G;
+  data.posed[i] = 1;
+  // The free root's speeds are absolute (in G), whatever the base does.
+  d.w.noalias() = d.X.E * state.v.segment<3>(eb.vi);
+  d.v.noalias() = d.X.E * state.v.segment<3>(eb.vi + 3);
+  d.cw.setZero();
+  d.cv.setZero();
+}
+
+// A revolute body's X_i(q), v_i and c_i = v_i x S q', its parent's v already known. X_i's
+// r is the joint point, a constant that AbaData holds from the start.
+inline void revoluteVelocity(const AbaModel& model, AbaData& data, const State& state, int i) {
   const EngineBody& eb = model.bodies()[i];
   BodyScratch& d = data.body[i];
   const int p = eb.parent;
-  if (eb.type == Mobility::Free) {
-    const Mat3 R_GB = freeRotation(state, eb.qi);
-    const Vec3 p_GoBo_G = state.q.segment<3>(eb.qi + 4);
-    d.X.E = R_GB.transpose();
-    d.X.r = p_GoBo_G - model.baseOrigin();
-    d.R_GE = R_GB;
-    d.p_GoEo_G = p_GoBo_G;
-    data.posed[i] = 1;
-    // The free root's speeds are absolute (in G), whatever the base does.
-    d.w.noalias() = d.X.E * state.v.segment<3>(eb.vi);
-    d.v.noalias() = d.X.E * state.v.segment<3>(eb.vi + 3);
-    d.cw.setZero();
-    d.cv.setZero();
-    return;
-  }
   Mat3& E = d.X.E;
   if (eb.degenerate) E = eb.E_J;
   else jointRotation(eb.E_J, data.cos_angle[i], data.sin_angle[i], E);
-  d.X.r = eb.r;
   const Vec3& pw = p < 0 ? data.base_w : data.body[p].w;
   const Vec3& pv = p < 0 ? data.base_v : data.body[p].v;
   d.X.applyMotion(pw, pv, d.w, d.v);
@@ -109,18 +112,20 @@ inline double kinematics(const AbaModel& model, AbaData& data, const State& stat
   const auto& bodies = model.bodies();
   const int n = model.size();
   std::fill(data.posed.begin(), data.posed.end(), std::uint8_t{0});
-  // All angles first, in one branch-free batch the compiler vectorizes.
+  // All angles first, in one branch-free batch the compiler vectorizes. A free root's
+  // angle stays 0, as AbaData starts it.
+  const StepOrder& order = model.steps();
   const int* angle_q = model.angleIndex().data();
-  for (int i = 0; i < n; ++i) data.angle[i] = angle_q[i] >= 0 ? state.q[angle_q[i]] : 0.0;
+  for (int i : order.revolute) data.angle[i] = state.q[angle_q[i]];
   sinCosBatch(data.angle.data(), n, data.sin_angle.data(), data.cos_angle.data());
-  for (int i = 0; i < n; ++i) detail::bodyVelocity(model, data, state, i);
+  for (int i : order.free_roots) detail::freeRootVelocity(model, data, state, i);
+  for (int i : order.revolute) detail::revoluteVelocity(model, data, state, i);
   if (bias == Bias::none) return 0;
   double twiceT = 0;
   if (bias == Bias::rnea) {
     for (int i = 0; i < n; ++i) twiceT += detail::biasForce<false>(bodies[i], data.body[i]);
     return 0.5 * twiceT;
   }
-  const StepOrder& order = model.steps();
   for (int i : order.with_IA) twiceT += detail::biasForce<true>(bodies[i], data.body[i]);
   for (int i : order.outward_leaves) twiceT += detail::biasForce<false>(bodies[i], data.body[i]);
   for (int i : order.only_U) twiceT += detail::onlyUBias(bodies[i], data.body[i]);
@@ -219,19 +224,20 @@ inline void addStationForce(const AbaModel& model, AbaData& data, int engine, co
 inline void gatherLoads(const AbaModel& model, AbaData& data, const State& state, const Loading& loading, bool withTau) {
   const auto& bodies = model.bodies();
   const bool tau = withTau && loading.tau.size() != 0;
-  for (int i = 0; i < model.size(); ++i) {
+  const StepOrder& order = model.steps();
+  for (int i : order.free_roots) {
     const EngineBody& eb = bodies[i];
     BodyScratch& d = data.body[i];
-    if (eb.type == Mobility::Free) {
-      d.tau = 0;
-      if (tau)  // generalized force of a free joint = wrench at Bo in G
-        detail::applyForce(d, transposeTimes(d.R_GE, loading.tau.segment<3>(eb.vi)),
-                           transposeTimes(d.R_GE, loading.tau.segment<3>(eb.vi + 3)));
-      continue;
-    }
+    d.tau = 0;
+    if (tau)  // generalized force of a free joint = wrench at Bo in G
+      detail::applyForce(d, transposeTimes(d.R_GE, loading.tau.segment<3>(eb.vi)),
+                         transposeTimes(d.R_GE, loading.tau.segment<3>(eb.vi + 3)));
+  }
+  for (int i : order.revolute) {
+    const EngineBody& eb = bodies[i];
     double t = tau ? loading.tau[eb.vi] : 0.0;
     if (loading.joint_springs) t -= eb.stiffness * (state.q[eb.qi] - eb.q_rest) + eb.damping * state.v[eb.vi];
-    d.tau = t;
+    data.body[i].tau = t;
   }
   const int root = model.rootEngineBody();
   if (root >= 0) {

@@ -46,12 +46,15 @@ void checkSteps(const aba::AbaModel& am, const std::string& name) {
   const std::vector<int> in_at = positions(inward, n, "pass 2"), out_at = positions(outward, n, "pass 3");
   const std::vector<int> ia_at = positions(o.with_IA, n, "with_IA");
   const std::vector<int> free_at = positions(o.free_roots, n, "free roots");
+  const std::vector<int> rev_at = positions(o.revolute, n, "revolute");
+  CHECK(std::is_sorted(o.revolute.begin(), o.revolute.end()));  // pass 1 runs parent before child
   auto in = [](const std::vector<int>& l, int i) { return std::find(l.begin(), l.end(), i) != l.end(); };
   for (int i = 0; i < n; ++i) {
     INFO("engine body " << i);
     const aba::EngineBody& eb = b[i];
     const bool free = eb.type == aba::Mobility::Free;
     CHECK((free_at[i] >= 0) == free);
+    CHECK((rev_at[i] >= 0) == !free);
     CHECK((in_at[i] >= 0) == !free);  // a free root has no pass-2 step
     CHECK(out_at[i] >= 0);
     CHECK((ia_at[i] >= 0) == (free || (!eb.only_U && eb.leaf_projection < 0)));
