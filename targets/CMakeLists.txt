@@ -4,9 +4,10 @@ target_link_libraries(fmbs_loading PUBLIC fmbs_model)
 # aba/ and simbody/ add their libraries here.
 
 # Our own ABA, CRBA and RNEA (Featherstone). Simbody-free, so full Release flags apply;
-# -O3 but no -march: the CI machine may differ. aba::forwardDynamics picks an AVX2 + FMA
-# variant at load time where the CPU has it (targets/aba/Aba.cpp); -ffp-contract=fast lets
-# that variant fuse multiply-adds (ISO C++ mode turns contraction off by default).
+# -O3 but no -march: the CI machine may differ. The ABA is built for x86-64-v4, x86-64-v3
+# and the baseline, and the fastest build this CPU runs is picked on the first call
+# (targets/aba/CpuVariants.h); -ffp-contract=fast lets the v4 and v3 builds fuse
+# multiply-adds (ISO C++ mode turns contraction off by default).
 add_library(fmbs_aba STATIC
   aba/AbaModel.cpp
   aba/LeafProjection.cpp

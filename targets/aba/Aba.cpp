@@ -10,7 +10,9 @@
 // free root is solved by its own 6x6 articulated inertia (RBDA ch. 9.3). Two steps skip
 // what nothing reads, with the same algebra: a leaf's pass 2 is precomputed
 // (LeafProjection.h), and a revolute child of the base keeps of IA only U
-// (EngineBody::only_U), since nothing inward receives its projection.
+// (EngineBody::only_U), since nothing inward receives its projection. Each pass runs
+// its steps kind by kind, from lists the AbaModel builds once in an order that keeps
+// the passes' dependencies (StepOrder), so that no loop tests a body's kind.
 #include <Eigen/Cholesky>
 #include <cmath>
 #include <limits>
