@@ -135,6 +135,8 @@ struct BodyScratch {
   double qdd = 0;
 };
 
+// Made for one AbaModel and valid with that model only: besides sizes it holds the
+// model's constant joint points (BodyScratch::X).
 class AbaData {
  public:
   explicit AbaData(const AbaModel& model);
