@@ -10,6 +10,7 @@
 #include <benchmark/benchmark.h>
 
 #include <string>
+#include <type_traits>
 #include <vector>
 
 #include "bench/Registry.h"
@@ -41,16 +42,13 @@ void setCounters(benchmark::State& st, const Workload& w) {
 template <class Out>
 using OurForward = void (*)(const aba::AbaModel&, aba::AbaData&, const State&, const Loading&, Out&);
 
-Eigen::VectorXd makeOut(const aba::AbaModel& model, const Eigen::VectorXd*) {
-  return Eigen::VectorXd::Zero(model.model().nv);
-}
-DynamicsResult makeOut(const aba::AbaModel& model, const DynamicsResult*) { return aba::makeResult(model); }
-
 template <class Out, OurForward<Out> forward>
 void ourForward(benchmark::State& st, const Workload& w, const std::vector<Loading>& loads) {
   const aba::AbaModel model(w.model);
   aba::AbaData data(model);
-  Out out = makeOut(model, static_cast<const Out*>(nullptr));
+  Out out;
+  if constexpr (std::is_same_v<Out, DynamicsResult>) out = aba::makeResult(model);
+  else out = Eigen::VectorXd::Zero(model.model().nv);
   std::size_t k = 0;
   for (auto _ : st) {
     const std::size_t i = w.index(k++);

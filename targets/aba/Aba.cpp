@@ -31,17 +31,17 @@ DynamicsResult makeResult(const AbaModel& model) {
   return r;
 }
 
-bool allFinite(const DynamicsResult& result) {
-  return result.qddot.allFinite() && std::isfinite(result.kinetic_energy) && std::isfinite(result.potential_energy);
-}
-
-namespace {
-
 void sizeResult(const AbaModel& model, DynamicsResult& out) {
   if (out.qddot.size() != model.model().nv ||
       out.hinge_inertia.size() != static_cast<Eigen::Index>(model.model().joints.size()))
     out = makeResult(model);
 }
+
+bool allFinite(const DynamicsResult& result) {
+  return result.qddot.allFinite() && std::isfinite(result.kinetic_energy) && std::isfinite(result.potential_energy);
+}
+
+namespace {
 
 // pA_parent += X^T pa (only its z moment for an only_U parent: (E^T n + r x E^T f)_z).
 void addBiasToParent(const Transform& X, const Vec3& pan, const Vec3& paf, bool only_U, BodyScratch& parent) {
@@ -186,9 +186,8 @@ void articulatedOutward(const AbaModel& model, AbaData& data, const Vec3& gravit
 // After pass 2: D_i of every revolute joint (a leaf's is a constant of its projection).
 void hingeInertias(const AbaModel& model, const AbaData& data, Eigen::VectorXd& D) {
   const EngineBody* bodies = model.bodies().data();
-  for (int i = 0; i < model.size(); ++i) {
+  for (int i : model.steps().revolute) {
     const EngineBody& eb = bodies[i];
-    if (eb.type == Mobility::Free) continue;
     D[eb.joint] = eb.leaf_projection >= 0 ? model.leafProjections()[eb.leaf_projection].D : data.body[i].D;
   }
 }

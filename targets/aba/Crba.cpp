@@ -83,9 +83,7 @@ void crbaAccelerations(const AbaModel& model, AbaData& data, const State& state,
 
 void crbaForwardDynamics(const AbaModel& model, AbaData& data, const State& state, const Loading& loading,
                          DynamicsResult& out) {
-  if (out.qddot.size() != model.model().nv ||
-      out.hinge_inertia.size() != static_cast<Eigen::Index>(model.model().joints.size()))
-    out = makeResult(model);
+  sizeResult(model, out);
   crbaAccelerations(model, data, state, loading, out.qddot);
   out.hinge_inertia.setConstant(std::numeric_limits<double>::quiet_NaN());
   // biasForces() left the kinematics of this state and base motion in data.
