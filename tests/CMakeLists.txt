@@ -25,7 +25,7 @@ target_link_libraries(fmbs_test_support PUBLIC fmbs_loading)
 
 footmbs_test(test_aba SOURCES aba/test_aba_closed_form.cpp aba/test_aba_paths.cpp aba/test_aba_energy.cpp
   aba/test_aba_trouble.cpp aba/test_aba_sincos.cpp aba/test_aba_leaf.cpp aba/test_aba_column.cpp aba/test_aba_variants.cpp
-  aba/test_aba_steps.cpp LIBS fmbs_aba fmbs_test_support fmbs_generator)
+  aba/test_aba_steps.cpp aba/test_aba_model.cpp LIBS fmbs_aba fmbs_test_support fmbs_generator)
 # Counts every operator new: a separate executable so no other test's allocations count.
 add_executable(test_aba_alloc aba/test_aba_alloc.cpp)
 target_link_libraries(test_aba_alloc PRIVATE fmbs_aba fmbs_test_support fmbs_generator)

@@ -192,16 +192,18 @@ void hingeInertias(const AbaModel& model, const AbaData& data, Eigen::VectorXd& 
   }
 }
 
-// The whole computation after the input checks: q'', and with `full` (whose qddot is
-// `qddot`) also the hinge inertias and the energies.
+// The whole computation after the input checks: q'', and with_full (full's qddot is
+// `qddot`) also the hinge inertias and the energies. A template, so that the q''-only
+// build does not sum the kinetic energy in pass 1 either.
+template <bool with_full>
 void articulatedBodyAlgorithm(const AbaModel& model, AbaData& data, const State& state, const Loading& loading,
                               Eigen::VectorXd& qddot, DynamicsResult* full) {
-  const double T = kinematics(model, data, state, &loading.base_motion, Bias::aba);  // pass 1
+  const double T = kinematics(model, data, state, &loading.base_motion, Bias::aba, with_full);  // pass 1
   gatherLoads(model, data, state, loading, true);
   baseAcceleration(data, loading);
   articulatedInward(model, data);
   articulatedOutward(model, data, loading.gravity_G, qddot);
-  if (!full) return;
+  if (!with_full) return;
   hingeInertias(model, data, full->hinge_inertia);
   full->kinetic_energy = T + baseKinetic(model, data);
   full->potential_energy = potentialFromKinematics(model, data, state, loading);
@@ -221,12 +223,14 @@ void articulatedBodyAlgorithm(const AbaModel& model, AbaData& data, const State&
 __attribute__((target("arch=x86-64-v4"), flatten)) void abaX86V4(const AbaModel& model, AbaData& data,
                                                                    const State& state, const Loading& loading,
                                                                    Eigen::VectorXd& qddot, DynamicsResult* full) {
-  articulatedBodyAlgorithm(model, data, state, loading, qddot, full);
+  if (full) articulatedBodyAlgorithm<true>(model, data, state, loading, qddot, full);
+  else articulatedBodyAlgorithm<false>(model, data, state, loading, qddot, nullptr);
 }
 __attribute__((target("arch=x86-64-v3"), flatten)) void abaX86V3(const AbaModel& model, AbaData& data,
                                                                    const State& state, const Loading& loading,
                                                                    Eigen::VectorXd& qddot, DynamicsResult* full) {
-  articulatedBodyAlgorithm(model, data, state, loading, qddot, full);
+  if (full) articulatedBodyAlgorithm<true>(model, data, state, loading, qddot, full);
+  else articulatedBodyAlgorithm<false>(model, data, state, loading, qddot, nullptr);
 }
 #endif
 
@@ -235,7 +239,8 @@ __attribute__((flatten))
 #endif
 void abaBaseline(const AbaModel& model, AbaData& data, const State& state, const Loading& loading,
                  Eigen::VectorXd& qddot, DynamicsResult* full) {
-  articulatedBodyAlgorithm(model, data, state, loading, qddot, full);
+  if (full) articulatedBodyAlgorithm<true>(model, data, state, loading, qddot, full);
+  else articulatedBodyAlgorithm<false>(model, data, state, loading, qddot, nullptr);
 }
 
 }  // namespace

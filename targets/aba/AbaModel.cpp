@@ -83,6 +83,14 @@ AbaModel::AbaModel(const Model& model) : model_(model) {
     placement_[b] = {static_cast<int>(bodies_.size()), R_BE.transpose(), Vec3::Zero()};
     bodies_.push_back(eb);
   }
+  for (const EngineBody& eb : bodies_) {
+    CentralInertia C;
+    C.m = eb.I.m;
+    C.p_EoBcm_E = C.m > 0 ? Vec3(eb.I.h / C.m) : Vec3::Zero();
+    const Vec3& c = C.p_EoBcm_E;
+    C.I_Bcm_E = eb.I.Io - C.m * (c.squaredNorm() * Mat3::Identity() - c * c.transpose());
+    central_.push_back(C);
+  }
   for (EngineBody& eb : bodies_) {
     LeafProjection L;
     if (!projectLeaf(eb, L)) continue;

@@ -45,6 +45,15 @@ struct EngineBody {
   RigidInertia I;               // this body and all welded to it, in its engine frame
 };
 
+// The same inertia about the centre of mass, for the bias force (Kinematics.h). Kept
+// apart from EngineBody, and padded to 128 bytes, so that both index by a shift.
+struct CentralInertia {
+  Vec3 p_EoBcm_E = Vec3::Zero();  // centre of mass in the engine frame (Eo if massless)
+  double m = 0;
+  Mat3 I_Bcm_E = Mat3::Zero();    // rotational inertia about the centre, engine axes
+  double pad_[3] = {};
+};
+
 // Where a Model body lives in the engine: engine body (or -1 = base F0) and its pose there.
 struct BodyPlacement {
   int engine = -1;
@@ -82,6 +91,7 @@ class AbaModel {
 
   int size() const { return static_cast<int>(bodies_.size()); }
   const std::vector<EngineBody>& bodies() const { return bodies_; }
+  const std::vector<CentralInertia>& centralInertias() const { return central_; }
   const BodyPlacement& placement(int modelBody) const { return placement_[modelBody]; }
   // Station of a Model body, in its engine body's frame.
   Vec3 stationInEngine(int modelBody, const Vec3& p_BoS_B) const {
@@ -102,6 +112,7 @@ class AbaModel {
  private:
   Model model_;
   std::vector<EngineBody> bodies_;
+  std::vector<CentralInertia> central_;
   std::vector<BodyPlacement> placement_;
   std::vector<Vec3> site_p_EoS_E_;
   std::vector<LeafProjection> leaf_projections_;

@@ -65,26 +65,36 @@ inline void revoluteVelocity(const AbaModel& model, AbaData& data, const State& 
   d.cv = Vec3(d.v[1] * qd, -d.v[0] * qd, 0);
 }
 
-// p_i = v_i x* I_i v_i (and with_IA: IA_i = I_i); returns v_i . I_i v_i.
+// p_i = v_i x* I_i v_i (and with_IA: IA_i = I_i); returns v_i . I_i v_i if energy, else 0.
+// By the centre of mass c: with f = m (v + w x c) the momentum and L = Ic w the angular
+// momentum about c, v x* I v = [w x L + c x (w x f); w x f] (the Jacobi identity removes
+// v x f): 36 multiply-adds instead of the 42 of I v and v x* (I v).
 template <bool with_IA>
-inline double biasForce(const EngineBody& eb, BodyScratch& d) {
-  Vec3 In, If;
-  eb.I.apply(d.w, d.v, In, If);
-  if (with_IA) d.IA.setRigid(eb.I);
-  crossForce(d.w, d.v, In, If, d.pn, d.pf);
-  return dot(d.w, In) + dot(d.v, If);
+inline double biasForce(const AbaModel& model, BodyScratch& d, int i, bool energy) {
+  const CentralInertia& C = model.centralInertias()[i];
+  const Vec3& c = C.p_EoBcm_E;
+  const Vec3& w = d.w;
+  const Vec3 v_c = plus(d.v, cross(w, c));
+  const double m = C.m;
+  const Vec3 f(m * v_c[0], m * v_c[1], m * v_c[2]);
+  const Vec3 L = times(C.I_Bcm_E, w);
+  d.pf = cross(w, f);
+  d.pn = plus(cross(w, L), cross(c, d.pf));
+  if (with_IA) d.IA.setRigid(model.bodies()[i].I);
+  return energy ? dot(w, L) + dot(v_c, f) : 0.0;
 }
 
 // An only_U body's U = I e_z (column 2 of [Io, h x; -h x, m 1]) and, since pass 2 reads
-// only pn_z of its pA, just that; returns v_i . I_i v_i.
-inline double onlyUBias(const EngineBody& eb, BodyScratch& d) {
+// only pn_z of its pA, just that; returns v_i . I_i v_i if energy, else 0.
+inline double onlyUBias(const AbaModel& model, BodyScratch& d, int i, bool energy) {
+  const RigidInertia& I = model.bodies()[i].I;
   Vec3 In, If;
-  eb.I.apply(d.w, d.v, In, If);
-  d.Un = Vec3(eb.I.Io(0, 2), eb.I.Io(1, 2), eb.I.Io(2, 2));
-  d.Uf = Vec3(-eb.I.h.y(), eb.I.h.x(), 0);
+  I.apply(d.w, d.v, In, If);
+  d.Un = Vec3(I.Io(0, 2), I.Io(1, 2), I.Io(2, 2));
+  d.Uf = Vec3(-I.h.y(), I.h.x(), 0);
   d.pn = Vec3(0, 0, d.w[0] * In[1] - d.w[1] * In[0] + d.v[0] * If[1] - d.v[1] * If[0]);
   d.pf.setZero();
-  return dot(d.w, In) + dot(d.v, If);
+  return energy ? dot(d.w, In) + dot(d.v, If) : 0.0;
 }
 
 }  // namespace detail
@@ -105,11 +115,10 @@ enum class Bias : std::uint8_t {
 // The pose in G (R_GE, p_GoEo_G) is left to placeInGround(), since only bodies that
 // carry an applied force need it; a free root's pose is set here, being its q.
 inline double kinematics(const AbaModel& model, AbaData& data, const State& state, const BaseMotion* base,
-                         Bias bias) {
+                         Bias bias, bool energy = true) {
   const bool moving = base && base->prescribed;
   data.base_w = moving ? base->w_GB_G : Vec3::Zero();
   data.base_v = moving ? base->v_GBo_G : Vec3::Zero();
-  const auto& bodies = model.bodies();
   const int n = model.size();
   std::fill(data.posed.begin(), data.posed.end(), std::uint8_t{0});
   // All angles first, in one branch-free batch the compiler vectorizes. A free root's
@@ -123,12 +132,12 @@ inline double kinematics(const AbaModel& model, AbaData& data, const State& stat
   if (bias == Bias::none) return 0;
   double twiceT = 0;
   if (bias == Bias::rnea) {
-    for (int i = 0; i < n; ++i) twiceT += detail::biasForce<false>(bodies[i], data.body[i]);
+    for (int i = 0; i < n; ++i) twiceT += detail::biasForce<false>(model, data.body[i], i, energy);
     return 0.5 * twiceT;
   }
-  for (int i : order.with_IA) twiceT += detail::biasForce<true>(bodies[i], data.body[i]);
-  for (int i : order.outward_leaves) twiceT += detail::biasForce<false>(bodies[i], data.body[i]);
-  for (int i : order.only_U) twiceT += detail::onlyUBias(bodies[i], data.body[i]);
+  for (int i : order.with_IA) twiceT += detail::biasForce<true>(model, data.body[i], i, energy);
+  for (int i : order.outward_leaves) twiceT += detail::biasForce<false>(model, data.body[i], i, energy);
+  for (int i : order.only_U) twiceT += detail::onlyUBias(model, data.body[i], i, energy);
   return 0.5 * twiceT;
 }
 
