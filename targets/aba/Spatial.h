@@ -37,12 +37,6 @@ inline Vec3 transposeTimes(const Mat3& E, const Vec3& x) {
               E(0, 2) * x[0] + E(1, 2) * x[1] + E(2, 2) * x[2]);
 }
 
-// m x_f f  (Featherstone's crf).
-inline void crossForce(const Vec3& w, const Vec3& v, const Vec3& fn, const Vec3& ff, Vec3& on, Vec3& of) {
-  on = plus(cross(w, fn), cross(v, ff));
-  of = cross(w, ff);
-}
-
 // E = Rz(q)^T E_J from cos q and sin q: a revolute child turns about its joint frame's z.
 inline void jointRotation(const Mat3& E_J, double c, double s, Mat3& E) {
 #pragma GCC unroll 3
