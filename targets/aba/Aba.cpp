@@ -192,11 +192,11 @@ void hingeInertias(const AbaModel& model, const AbaData& data, Eigen::VectorXd& 
   }
 }
 
-// The whole computation after the input checks: q'', and with_full (full's qddot is
-// `qddot`) also the hinge inertias and the energies. A template, so that the q''-only
-// build does not sum the kinetic energy in pass 1 either.
+// The passes: q'', and with_full (full's qddot is `qddot`) also the hinge inertias and
+// the energies. A template, so that the q''-only build does not sum the kinetic energy
+// in pass 1 either.
 template <bool with_full>
-void articulatedBodyAlgorithm(const AbaModel& model, AbaData& data, const State& state, const Loading& loading,
+void articulatedPasses(const AbaModel& model, AbaData& data, const State& state, const Loading& loading,
                               Eigen::VectorXd& qddot, DynamicsResult* full) {
   const double T = kinematics(model, data, state, &loading.base_motion, Bias::aba, with_full);  // pass 1
   gatherLoads(model, data, state, loading, true);
@@ -207,6 +207,13 @@ void articulatedBodyAlgorithm(const AbaModel& model, AbaData& data, const State&
   hingeInertias(model, data, full->hinge_inertia);
   full->kinetic_energy = T + baseKinetic(model, data);
   full->potential_energy = potentialFromKinematics(model, data, state, loading);
+}
+
+// The whole computation after the input checks, with or without the extras of `full`.
+void articulatedBodyAlgorithm(const AbaModel& model, AbaData& data, const State& state, const Loading& loading,
+                              Eigen::VectorXd& qddot, DynamicsResult* full) {
+  if (full) articulatedPasses<true>(model, data, state, loading, qddot, full);
+  else articulatedPasses<false>(model, data, state, loading, qddot, nullptr);
 }
 
 // With GCC on x86-64 the computation is built three times: for x86-64-v4 (AVX-512), for
@@ -223,14 +230,12 @@ void articulatedBodyAlgorithm(const AbaModel& model, AbaData& data, const State&
 __attribute__((target("arch=x86-64-v4"), flatten)) void abaX86V4(const AbaModel& model, AbaData& data,
                                                                    const State& state, const Loading& loading,
                                                                    Eigen::VectorXd& qddot, DynamicsResult* full) {
-  if (full) articulatedBodyAlgorithm<true>(model, data, state, loading, qddot, full);
-  else articulatedBodyAlgorithm<false>(model, data, state, loading, qddot, nullptr);
+  articulatedBodyAlgorithm(model, data, state, loading, qddot, full);
 }
 __attribute__((target("arch=x86-64-v3"), flatten)) void abaX86V3(const AbaModel& model, AbaData& data,
                                                                    const State& state, const Loading& loading,
                                                                    Eigen::VectorXd& qddot, DynamicsResult* full) {
-  if (full) articulatedBodyAlgorithm<true>(model, data, state, loading, qddot, full);
-  else articulatedBodyAlgorithm<false>(model, data, state, loading, qddot, nullptr);
+  articulatedBodyAlgorithm(model, data, state, loading, qddot, full);
 }
 #endif
 
@@ -239,8 +244,7 @@ __attribute__((flatten))
 #endif
 void abaBaseline(const AbaModel& model, AbaData& data, const State& state, const Loading& loading,
                  Eigen::VectorXd& qddot, DynamicsResult* full) {
-  if (full) articulatedBodyAlgorithm<true>(model, data, state, loading, qddot, full);
-  else articulatedBodyAlgorithm<false>(model, data, state, loading, qddot, nullptr);
+  articulatedBodyAlgorithm(model, data, state, loading, qddot, full);
 }
 
 }  // namespace

@@ -86,9 +86,8 @@ AbaModel::AbaModel(const Model& model) : model_(model) {
   for (const EngineBody& eb : bodies_) {
     CentralInertia C;
     C.m = eb.I.m;
-    C.p_EoBcm_E = C.m > 0 ? Vec3(eb.I.h / C.m) : Vec3::Zero();
-    const Vec3& c = C.p_EoBcm_E;
-    C.I_Bcm_E = eb.I.Io - C.m * (c.squaredNorm() * Mat3::Identity() - c * c.transpose());
+    C.p_EoBcm_E = eb.I.centre();
+    C.I_Bcm_E = eb.I.aboutCentre();
     central_.push_back(C);
   }
   for (EngineBody& eb : bodies_) {

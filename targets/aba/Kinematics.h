@@ -109,13 +109,13 @@ enum class Bias : std::uint8_t {
 
 // Featherstone's first outward pass (RBDA Table 7.1): X_i(q), v_i and c_i for every body,
 // and the bias terms asked for (gatherLoads() then takes the applied forces off p_i).
-// Returns the bodies' kinetic energy with any bias and energy (the momenta are at hand),
-// else 0. The base F0 moves with base->prescribed velocity, if any.
+// With energy (and a bias) also returns the bodies' kinetic energy, the momenta being at
+// hand; else 0. The base F0 moves with base->prescribed velocity, if any.
 //
 // The pose in G (R_GE, p_GoEo_G) is left to placeInGround(), since only bodies that
 // carry an applied force need it; a free root's pose is set here, being its q.
 inline double kinematics(const AbaModel& model, AbaData& data, const State& state, const BaseMotion* base,
-                         Bias bias, bool energy = true) {
+                         Bias bias, bool energy = false) {
   const bool moving = base && base->prescribed;
   data.base_w = moving ? base->w_GB_G : Vec3::Zero();
   data.base_v = moving ? base->v_GBo_G : Vec3::Zero();

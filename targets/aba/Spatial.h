@@ -83,6 +83,13 @@ struct RigidInertia {
     I.Io = Ic + mass * (c.squaredNorm() * Mat3::Identity() - c * c.transpose());
     return I;
   }
+  // The centre of mass (the origin if massless) and the rotational inertia about it:
+  // fromCentre() undone.
+  Vec3 centre() const { return m > 0 ? Vec3(h / m) : Vec3::Zero(); }
+  Mat3 aboutCentre() const {
+    const Vec3 c = centre();
+    return Io - m * (c.squaredNorm() * Mat3::Identity() - c * c.transpose());
+  }
   // I m = [Io w + h x v;  m v - h x w]
   void apply(const Vec3& w, const Vec3& v, Vec3& n, Vec3& f) const {
     n = plus(times(Io, w), cross(h, v));
@@ -94,10 +101,7 @@ struct RigidInertia {
   RigidInertia expressedInParent(const Mat3& R_PC, const Vec3& p_PoCo_P) const {
     RigidInertia out;
     out.m = m;
-    const Vec3 c_C = m > 0 ? Vec3(h / m) : Vec3::Zero();
-    const Vec3 c_P = p_PoCo_P + R_PC * c_C;
-    const Mat3 Icm_C = Io - m * (c_C.squaredNorm() * Mat3::Identity() - c_C * c_C.transpose());
-    return fromCentre(m, c_P, R_PC * Icm_C * R_PC.transpose());
+    return fromCentre(m, p_PoCo_P + R_PC * centre(), R_PC * aboutCentre() * R_PC.transpose());
   }
   RigidInertia& operator+=(const RigidInertia& o) {
     m += o.m;

@@ -25,9 +25,8 @@ void checkCentres(const aba::AbaModel& am, const std::string& name) {
     CHECK(C.m == eb.I.m);
     const double scale = std::max(1.0, eb.I.Io.norm());
     CHECK((eb.I.h - C.m * C.p_EoBcm_E).norm() <= 1e-15 * std::max(1.0, eb.I.h.norm()));
-    const aba::Vec3& c = C.p_EoBcm_E;
-    const aba::Mat3 Io = C.I_Bcm_E + C.m * (c.squaredNorm() * aba::Mat3::Identity() - c * c.transpose());
-    CHECK((Io - eb.I.Io).norm() <= 1e-14 * scale);
+    const aba::RigidInertia back = aba::RigidInertia::fromCentre(C.m, C.p_EoBcm_E, C.I_Bcm_E);
+    CHECK((back.Io - eb.I.Io).norm() <= 1e-14 * scale);
   }
 }
 
