@@ -27,10 +27,14 @@ ModelInput readModelInput(const std::string& path) {
   return mi;
 }
 
-std::string defaultLoadsPath() {
-  const std::string rel = "loads/stance-synthetic.json";
+namespace {
+std::string projectFile(const std::string& rel) {
   if (std::filesystem::exists(rel)) return rel;
   return std::string(FOOTMBS_SOURCE_DIR) + "/" + rel;
 }
+}  // namespace
+
+std::string defaultLoadsPath() { return projectFile("loads/stance-synthetic.json"); }
+std::string defaultAnatomyPath() { return projectFile("anatomy/scott-winter-1993.json"); }
 
 }  // namespace footmbs::cli

@@ -20,5 +20,7 @@ ModelInput readModelInput(const std::string& path);
 // The project's default loads file: loads/stance-synthetic.json below the working
 // directory, else below the source tree the binary was built from.
 std::string defaultLoadsPath();
+// The default anatomy, anatomy/scott-winter-1993.json, found the same way.
+std::string defaultAnatomyPath();
 
 }  // namespace footmbs::cli

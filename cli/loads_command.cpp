@@ -6,6 +6,7 @@
 #include <iostream>
 
 #include "cli/Commands.h"
+#include "cli/ModelInput.h"
 #include "generator/common/FileIO.h"
 #include "loads/src/Loads.h"
 
@@ -25,11 +26,13 @@ std::string schemaRefFor(const std::string& out) {
 
 void addImportMot(CLI::App& group, int& status) {
   auto* cmd = group.add_subcommand("import-mot", "OpenSim inverse-kinematics and ground-reaction .mot files to a loads file");
-  static std::string ik, grf, out;
+  static std::string ik, grf, out, model;
   static char side = 'r';
   static loads::MotImportOptions opt;
-  cmd->add_option("IK", ik, "inverse kinematics .mot (ankle_angle_r, subtalar_angle_r, mtp_angle_r)")->required();
-  cmd->add_option("GRF", grf, "ground reaction .mot (ground_force_vx/vy/px..., Y up)")->required();
+  cmd->add_option("IK", ik, "inverse kinematics .mot (the coordinates the model's joints declare, e.g. ankle_angle_r)")->required();
+  cmd->add_option("GRF", grf, "ground reaction .mot (ground_force_vx/vy/vz/px/pz, ground_torque_y; Y up)")->required();
+  cmd->add_option("--model", model, "anatomy or compiled model whose joints and sites the data are mapped onto "
+                                    "(default: the default anatomy)");
   cmd->add_option("--side", side, "foot: r or l")->capture_default_str();
   cmd->add_option("--threshold", opt.threshold_N, "vertical force (N) above which the foot is in stance")->capture_default_str();
   cmd->add_option("--stance", opt.stance, "which usable stance phase (1 = first)")->capture_default_str();
@@ -38,7 +41,9 @@ void addImportMot(CLI::App& group, int& status) {
   cmd->callback([&status] {
     status = guarded([] {
       opt.side = side;
-      const auto r = loads::importMot(ik, grf, opt);
+      const std::string modelPath = model.empty() ? defaultAnatomyPath() : model;
+      const ModelInput mi = readModelInput(modelPath);
+      const auto r = loads::importMot(ik, grf, mi.model, modelPath, opt);
       const std::string text = loads::loadsToText(r.loads, schemaRefFor(out));
       writeFileAtomic(out, text);
       std::cout << r.report << "wrote " << out << "\n";
@@ -49,7 +54,7 @@ void addImportMot(CLI::App& group, int& status) {
 
 void addCheck(CLI::App& group, int& status) {
   auto* cmd = group.add_subcommand("check", "read a loads file; list its curves and the jumps its outside policies make "
-                                            "(exit 1 if a value jumps)");
+                                            "(exit 1 if a value jumps inside the stance)");
   static std::string file;
   cmd->add_option("LOADS", file, "loads file (schema/loads.schema.json)")->required();
   cmd->callback([&status] {
@@ -58,10 +63,13 @@ void addCheck(CLI::App& group, int& status) {
       std::cout << L.name << (L.synthetic ? " (synthetic)" : "") << ": stance " << L.duration_s << " s, "
                 << L.angle.size() << " angle, " << L.torque.size() << " torque, " << L.grf.size() << " grf, "
                 << L.penetration.size() << " penetration curves\n";
+      std::cout << "  torques: " << toString(L.torques) << "\n";
+      // A jump at 0 % or 100 % is outside every sample of the stance: listed, not counted.
       int valueJumps = 0;
       for (const auto& j : L.jumps()) {
-        std::cout << (j.derivative_only ? "  kink: " : "  JUMP: ") << loads::describe(j) << "\n";
-        valueJumps += !j.derivative_only;
+        const bool counts = !j.derivative_only && !j.at_stance_boundary;
+        std::cout << (j.derivative_only ? "  kink: " : counts ? "  JUMP: " : "  edge: ") << loads::describe(j) << "\n";
+        valueJumps += counts;
       }
       if (valueJumps == 0) std::cout << "  no value jumps\n";
       return valueJumps ? 1 : 0;

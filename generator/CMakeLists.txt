@@ -2,12 +2,15 @@
 add_library(fmbs_common STATIC
   common/InputError.cpp
   common/FileIO.cpp
-  common/Json.cpp)
+  common/Json.cpp
+  common/NumberText.cpp)
 target_link_libraries(fmbs_common PUBLIC nlohmann_json::nlohmann_json)
 
 add_library(fmbs_model STATIC
   model/Model.cpp
-  model/ModelJson.cpp)
+  model/ModelJson.cpp
+  model/Geometry.cpp
+  model/Poses.cpp)
 target_link_libraries(fmbs_model PUBLIC fmbs_common Eigen3::Eigen)
 
 # The anatomy compiler: parse -> validate -> derive -> compile.

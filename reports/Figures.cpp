@@ -32,6 +32,37 @@ PlotSpec energyPlot(const std::vector<Series>& energies) {
   return p;
 }
 
+PlotSpec stanceTorquePlot(const std::string& joint, const std::vector<double>& percent, const std::vector<Series>& curves) {
+  PlotSpec p;
+  p.title = "torque of joint " + joint + " over stance";
+  p.xlabel = "stance (%)";
+  p.ylabel = "τ (N·m)";
+  p.series = curves;
+  for (Series& s : p.series)
+    if (s.x.empty()) s.x = percent;
+  return p;
+}
+
+PlotSpec torquePerKgPlot(const std::vector<Series>& joints) {
+  PlotSpec p;
+  p.title = "Joint torques per kg of body mass over stance";
+  p.xlabel = "stance (%)";
+  p.ylabel = "τ / body mass (N·m/kg)";
+  p.series = joints;
+  return p;
+}
+
+BarSpec reproductionBars(const std::vector<std::string>& joints, const std::vector<double>& rel) {
+  BarSpec b;
+  b.title = "Target q̈ reproduced: largest error per joint (log scale)";
+  b.xlabel = "joint";
+  b.ylabel = "|q̈ - target| / terms summed";
+  b.logy = true;
+  b.labels = joints;
+  b.values = rel;
+  return b;
+}
+
 BarSpec hingeInertiaBars(const std::vector<std::string>& joints, const std::vector<double>& D) {
   BarSpec b;
   b.title = "Hinge inertia per joint (log scale)";

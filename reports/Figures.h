@@ -21,6 +21,18 @@ PlotSpec loadComponentPlot(const std::string& joint, const std::vector<Series>& 
 // Energies (kinetic, potential, total, ...) in J over a forward simulation's time in s.
 PlotSpec energyPlot(const std::vector<Series>& energies);
 
+// The joint torque of one joint over stance, one series per source (each engine's
+// inverse dynamics, or the loads' torque and the model's inverse dynamics), in N·m.
+PlotSpec stanceTorquePlot(const std::string& joint, const std::vector<double>& percent, const std::vector<Series>& curves);
+
+// Every joint's torque over stance per kilogram of body mass (N·m/kg), as gait papers
+// normalise them.
+PlotSpec torquePerKgPlot(const std::vector<Series>& joints);
+
+// The largest error per joint with which the engines' forward dynamics give the target
+// q̈ back, relative to the terms summed, on a log axis beside its tolerance.
+BarSpec reproductionBars(const std::vector<std::string>& joints, const std::vector<double>& rel);
+
 // Hinge inertia D = SᵀIᴬS of each joint in kg·m², on a log axis: a value decades below
 // its neighbours is the 1e19 acceleration waiting to happen.
 BarSpec hingeInertiaBars(const std::vector<std::string>& joints, const std::vector<double>& D);

@@ -1,5 +1,7 @@
 #include "reports/ModelTables.h"
 
+#include "generator/model/Geometry.h"
+
 #include <Eigen/Geometry>
 #include <Eigen/Eigenvalues>
 #include <algorithm>
@@ -68,18 +70,13 @@ void addSources(MarkdownTable& t, const std::string& element,
 
 }  // namespace
 
-Vec3 principalMoments(const Mat3& I) {
-  const Eigen::SelfAdjointEigenSolver<Mat3> eig(I, Eigen::EigenvaluesOnly);
-  return eig.eigenvalues();  // Eigen returns them ascending
-}
-
 double largestEstimateAngle(const Joint& joint) {
   double worst = 0;
   for (std::size_t a = 0; a < joint.estimates.size(); ++a)
     for (std::size_t b = a + 1; b < joint.estimates.size(); ++b) {
       const Vec3& u = joint.estimates[a].direction_G;
       const Vec3& v = joint.estimates[b].direction_G;
-      worst = std::max(worst, std::atan2(u.cross(v).norm(), u.dot(v)));
+      worst = std::max(worst, angleBetween(u, v));
     }
   return worst;
 }
@@ -155,7 +152,7 @@ std::string estimateTable(const Model& model) {
       // At q = 0 the parent frame is parallel to G, so axis_P and direction_G compare.
       const bool hasAxis = !j.degenerate_axis && j.axis_P.norm() > 0;
       t.row({escapeText(j.name), std::to_string(e + 1), direction(u),
-             hasAxis ? degrees(std::atan2(u.cross(j.axis_P).norm(), u.dot(j.axis_P))) : kNone,
+             hasAxis ? degrees(angleBetween(u, j.axis_P)) : kNone,
              escapeText(j.estimates[e].source)});
     }
   return t.str();

@@ -6,6 +6,7 @@
 #include <map>
 #include <string>
 
+#include "generator/model/Geometry.h"
 #include "generator/model/Model.h"
 
 namespace footmbs::report {
@@ -23,8 +24,6 @@ struct PublishedValues {
   std::map<std::string, PublishedBody> bodies;
 };
 
-// Principal moments of a symmetric inertia, ascending (kg m^2 in, kg m^2 out).
-Vec3 principalMoments(const Mat3& I);
 
 // Largest angle between any two of the joint's axis estimates (rad), computed from the
 // directions with atan2(|a×b|, a·b), which stays accurate for nearly equal directions

@@ -3,11 +3,13 @@
 #include <cmath>
 #include <cstdio>
 
+#include "generator/common/NumberText.h"
+
 namespace footmbs::report {
 
 namespace {
 
-std::string nonFinite(double v) { return std::isnan(v) ? "NaN" : (v > 0 ? "+Inf" : "-Inf"); }
+std::string nonFinite(double v) { return nonFiniteText(v); }
 
 // "-0.000" means a value that rounded to zero; printing the sign would suggest a
 // difference where the printed precision shows none.

@@ -11,7 +11,7 @@
 //   angle         °         2 decimals
 //   unit vector   —         4 decimals   (a component error of 1e-4 is ~0.006°)
 //   other         —         6 significant digits (%.6g)
-// Non-finite values print as "NaN", "+Inf", "-Inf", never as a number, and a value that
+// Non-finite values print as "NaN", "Inf", "-Inf" (as everywhere: NumberText.h), never as a number, and a value that
 // rounds to zero never prints as "-0.00".
 #include <string>
 

@@ -9,6 +9,7 @@
 #include <thread>
 
 #include "generator/common/FileIO.h"
+#include "generator/common/NumberText.h"
 #include "generator/model/ModelJson.h"
 #include "reports/Figures.h"
 #include "reports/MarkdownTable.h"
@@ -22,16 +23,8 @@ namespace footmbs::report {
 
 namespace {
 
-// A results number, which may be a string for NaN/Inf.
-double val(const Json& j) {
-  if (j.is_number()) return j.get<double>();
-  if (j.is_string()) {
-    const std::string s = j.get<std::string>();
-    if (s == "Inf") return INFINITY;
-    if (s == "-Inf") return -INFINITY;
-  }
-  return NAN;
-}
+// A results number, which may be a string for NaN/Inf (NumberText.h).
+double val(const Json& j) { return numberFromJson(j); }
 std::string g(const Json& j) { return general(val(j)); }
 std::string passFail(bool ok) { return ok ? "pass" : "**FAIL**"; }
 
@@ -73,19 +66,24 @@ struct FigureJobs {
 
 Model embeddedModel(const Json& r) { return modelFromJson("results.json", r.at("model_compiled")); }
 
+std::string str(const Json& j, const char* key) { return j.contains(key) && j[key].is_string() ? j[key].get<std::string>() : ""; }
+bool flag(const Json& j, const char* key) { return j.contains(key) && j[key].is_boolean() && j[key].get<bool>(); }
+
 std::string findingsTable(const Json& r) {
   MarkdownTable t;
   t.column("severity").column("code").column("joint").column("body").column("load").column("input").column("evidence")
-      .column("likely cause").column("suggested fix");
+      .column("likely cause").column("suggested fix").column("root cause");
   for (const auto& f : r["findings"]) {
     std::string ev;
     for (auto it = f["evidence"].begin(); it != f["evidence"].end(); ++it)
       ev += (ev.empty() ? "" : ", ") + it.key() + " = " + g(it.value());
-    std::string input = f["pointer"].get<std::string>();
-    if (!input.empty()) input = "`" + input + "` (" + f["input"].get<std::string>() + ")";
-    t.row({f["severity"], "`" + f["code"].get<std::string>() + "`", escapeText(f["joint"]), escapeText(f["body"]),
-           escapeText(f["load"]), input, ev, escapeText(f["message"].get<std::string>() + ". " + f["cause"].get<std::string>()),
-           escapeText(f["fix"])});
+    std::string input = str(f, "pointer");
+    if (!input.empty()) input = "`" + input + "` (" + str(f, "input") + ")";
+    std::string root = flag(f, "root_cause") ? "yes" : "";
+    for (const auto& c : f["caused_by"]) root += (root.empty() ? "follows " : ", ") + ("`" + c.get<std::string>() + "`");
+    t.row({str(f, "severity"), "`" + str(f, "code") + "`", escapeText(str(f, "joint")), escapeText(str(f, "body")),
+           escapeText(str(f, "load")), input, ev, escapeText(str(f, "message") + ". " + str(f, "cause")), escapeText(str(f, "fix")),
+           root});
   }
   return t.str();
 }
@@ -102,14 +100,90 @@ std::string agreementTable(const Json& cases, const Json& coords, bool simbody) 
       std::vector<std::string> row = {c.key(), coord, g(j["max_abs_qddot"]["aba"])};
       if (simbody) {
         const Json& s = j["aba_vs_simbody"];
-        row.insert(row.end(), {g(s["max_abs_diff"]), g(s["max_rel_diff"]), passFail(s["pass"])});
+        row.insert(row.end(), {g(s["max_abs_diff"]), g(s["max_rel_diff"]), passFail(flag(s, "pass"))});
       }
       const Json& k = j["aba_vs_crba"];
-      row.insert(row.end(), {g(k["max_abs_diff"]), g(k["max_rel_diff"]), passFail(k["pass"])});
+      row.insert(row.end(), {g(k["max_abs_diff"]), g(k["max_rel_diff"]), passFail(flag(k, "pass"))});
       t.row(row);
     }
   }
   return t.str();
+}
+
+// Where values first stopped being finite, by case, coordinate and engine.
+std::string nonFiniteNotes(const Json& cases, bool percent) {
+  std::string out;
+  for (auto c = cases.begin(); c != cases.end(); ++c)
+    for (auto j = c.value()["joints"].begin(); j != c.value()["joints"].end(); ++j)
+      if (j.value().contains("first_non_finite_at"))
+        for (auto e = j.value()["first_non_finite_at"].begin(); e != j.value()["first_non_finite_at"].end(); ++e)
+          out += "- " + c.key() + ", " + escapeText(j.key()) + ", " + e.key() + ": first non-finite q'' at " +
+                 (percent ? g(e.value()) + " % of stance" : "state " + g(e.value())) + "\n";
+  return out;
+}
+
+std::string torqueSection(const Json& r, bool simbody) {
+  const Json& t = r["stance"]["torques"];
+  const bool derived = str(t, "source") == "inverse-dynamics";
+  const bool perKg = t.contains("body_mass");
+  const double bm = perKg ? val(t["body_mass"]) : NAN;
+  std::ostringstream md;
+  md << "## Joint torques\n\n";
+  if (derived)
+    md << "The loads declare `\"torques\": \"inverse-dynamics\"`: at every sample each engine derives, for this model, the "
+          "torques that make the target motion happen under the external loads (ABA side: our RNEA; CRBA path: "
+          "M q'' + h; Simbody: calcResidualForceIgnoringConstraints). The ABA side's torques drive the `torques` and `all` "
+          "cases.";
+  else
+    md << "The loads give the joint torques. Each is compared with this model's inverse dynamics of the angle curves: "
+          "torques that differ by more than " << g(r["settings"]["unbalanced_rel"]) << " of the joint's largest torque do not "
+          "balance the target motion (a finding about the loads, `loads-unbalanced`).";
+  if (perKg)
+    md << " Per kg: body mass " << g(t["body_mass"]) << " kg (from the " << str(t, "body_mass_from") << ").";
+  md << "\n\n";
+  MarkdownTable tb;
+  tb.column("joint").column("max τ (N m)", Align::Right).column("at (%)", Align::Right).column("min τ (N m)", Align::Right)
+      .column("at (%)", Align::Right);
+  if (perKg) tb.column("max τ (N m/kg)", Align::Right).column("min τ (N m/kg)", Align::Right);
+  tb.column("inverse dynamics: CRBA vs ABA", Align::Right);
+  if (simbody) tb.column("Simbody vs ABA", Align::Right);
+  if (!derived) tb.column("given - inverse dynamics (N m)", Align::Right).column("of torque scale", Align::Right);
+  for (const auto& coord : r["coordinates"]) {
+    const std::string c = coord;
+    const Json& p = t["peaks"][c];
+    std::vector<std::string> row = {escapeText(c), g(p["max"]), g(p["max_at"]), g(p["min"]), g(p["min_at"])};
+    if (perKg) row.insert(row.end(), {general(val(p["max"]) / bm), general(val(p["min"]) / bm)});
+    const Json& a = t["inverse_dynamics_agreement"][c];
+    row.push_back(g(a["aba_vs_crba"]["max_rel_diff"]) + " " + passFail(flag(a["aba_vs_crba"], "pass")));
+    if (simbody) row.push_back(g(a["aba_vs_simbody"]["max_rel_diff"]) + " " + passFail(flag(a["aba_vs_simbody"], "pass")));
+    if (!derived) row.insert(row.end(), {g(t["balance"][c]["max_abs_residual"]), g(t["balance"][c]["rel"])});
+    tb.row(row);
+  }
+  md << tb.str() << "\n";
+  if (perKg) md << "![Joint torques per kg of body mass over stance](fig-torques-per-kg.svg)\n\n";
+  if (derived && r["stance"].contains("target")) {
+    const Json& tg = r["stance"]["target"];
+    md << "### The target motion reproduced\n\nEvery engine's forward dynamics under every engine's torques, against the "
+          "target spline's q'', relative to the terms summed: "
+       << (flag(tg, "pass") ? "pass" : "**FAIL**") << ".\n\n";
+    MarkdownTable rt;
+    rt.column("joint").column("worst pair (forward engine with torques of)").column("rel. error", Align::Right)
+        .column("at (%)", Align::Right).column("tolerance", Align::Right).column("result");
+    for (const auto& coord : r["coordinates"]) {
+      const std::string c = coord;
+      if (!tg["reproduction"].contains(c)) continue;
+      std::string worstKey;
+      double worst = -1, ratio = -1;
+      for (auto it = tg["reproduction"][c].begin(); it != tg["reproduction"][c].end(); ++it) {
+        const double rel = val(it.value()["max_rel_diff"]), tol = val(it.value()["tolerance"]);
+        if (rel / tol > ratio || std::isnan(rel)) ratio = rel / tol, worst = rel, worstKey = it.key();
+      }
+      const Json& w = tg["reproduction"][c][worstKey];
+      rt.row({escapeText(c), escapeText(worstKey), general(worst), g(w["worst_at"]), g(w["tolerance"]), passFail(flag(w, "pass"))});
+    }
+    md << rt.str() << "\n![Target reproduced, per joint](fig-reproduction.svg)\n\n";
+  }
+  return md.str();
 }
 
 }  // namespace
@@ -119,8 +193,9 @@ static std::vector<Figure> buildFigures(const Json& r, const Model& m) {
   figs.figures.push_back({"model.svg", modelDrawingSvg(m)});
   const Json& stance = r["stance"];
   const bool simbody = r["engines"]["simbody"]["built"];
-  if (stance["available"]) {
+  if (flag(stance, "available")) {
     const std::vector<double> pct = series(stance["percent"]);
+    const Json& torques = stance["torques"];
     for (const auto& c : r["coordinates"]) {
       const std::string coord = c;
       const Json& all = stance["cases"]["all"]["series"][coord];
@@ -134,6 +209,37 @@ static std::vector<Figure> buildFigures(const Json& r, const Model& m) {
       for (const char* cs : {"gravity", "velocity", "torques", "grf", "tissue", "all"})
         split.push_back({cs, pct, series(stance["cases"][cs]["series"][coord]["aba"])});
       figs.add(figureName("split", coord), linePlotJob(loadComponentPlot(coord, split)));
+      std::vector<Series> tau;
+      const Json& ts = torques["series"][coord];
+      const std::pair<const char*, const char*> labels[] = {{"aba", "ABA side (RNEA)"}, {"crba", "CRBA path (M q̈ + h)"},
+                                                            {"simbody", "Simbody"}, {"given", "loads file"},
+                                                            {"inverse_dynamics", "inverse dynamics (ABA side)"}};
+      for (const auto& [key, label] : labels)
+        if (ts.contains(key)) tau.push_back({label, {}, series(ts[key])});
+      figs.add(figureName("torque", coord), linePlotJob(stanceTorquePlot(coord, pct, tau)));
+    }
+    if (torques.contains("body_mass")) {
+      const double bm = val(torques["body_mass"]);
+      const char* key = str(torques, "source") == "inverse-dynamics" ? "aba" : "given";
+      std::vector<Series> perKg;
+      for (const auto& c : r["coordinates"]) {
+        std::vector<double> y = series(torques["series"][c.get<std::string>()][key]);
+        for (double& v : y) v /= bm;
+        perKg.push_back({c.get<std::string>(), pct, y});
+      }
+      figs.add("fig-torques-per-kg.svg", linePlotJob(torquePerKgPlot(perKg)));
+    }
+    if (stance.contains("target")) {
+      std::vector<std::string> joints;
+      std::vector<double> worst;
+      for (const auto& c : r["coordinates"]) {
+        const Json& rep = stance["target"]["reproduction"][c.get<std::string>()];
+        double w = 0;
+        for (auto it = rep.begin(); it != rep.end(); ++it) w = std::max(w, val(it.value()["max_rel_diff"]));
+        joints.push_back(c);
+        worst.push_back(w);
+      }
+      figs.add("fig-reproduction.svg", barPlotJob(reproductionBars(joints, worst)));
     }
   }
   const Json& sim = r["energy"]["simulation"];
@@ -155,16 +261,21 @@ std::string verifyReportMarkdown(const Json& r) {
   const Model m = embeddedModel(r);
   std::ostringstream md;
   const bool simbody = r["engines"]["simbody"]["built"];
+  const bool stance = flag(r["stance"], "available");
   md << "# footmbs verification: " << escapeText(m.name) << "\n\n";
   md << "## Verdict\n\n" << escapeText(r["verdict"]["text"]) << "\n\n";
-  md << "Exit status " << r["verdict"]["exit_status"].get<int>() << ". Inputs: model `" << r["inputs"]["model"]["file"].get<std::string>()
-     << "` (" << r["inputs"]["model"]["kind"].get<std::string>() << ", FNV-1a " << r["inputs"]["model"]["fnv1a64"].get<std::string>()
-     << "), loads `" << r["inputs"]["loads"]["file"].get<std::string>() << "` (FNV-1a "
-     << r["inputs"]["loads"]["fnv1a64"].get<std::string>() << ").\n\n";
+  md << "Exit status " << r["verdict"]["exit_status"].get<int>() << ". Inputs: model `" << str(r["inputs"]["model"], "file")
+     << "` (" << str(r["inputs"]["model"], "kind") << ", FNV-1a " << str(r["inputs"]["model"], "fnv1a64") << ")";
+  if (stance)
+    md << ", loads `" << str(r["inputs"]["loads"], "file") << "` (FNV-1a " << str(r["inputs"]["loads"], "fnv1a64") << ")";
+  md << ".\n\n";
 
   md << "## Faults\n\n";
   if (r["findings"].empty()) md << "None.\n\n";
-  else md << findingsTable(r) << "\n";
+  else
+    md << "Root causes are the inputs that are wrong; every other finding names the root causes it follows from "
+          "(docs/verify.md §6).\n\n"
+       << findingsTable(r) << "\n";
 
   // The thesis's published values travel in results.json when the input was an anatomy
   // that carries them, so the report can set ours beside theirs.
@@ -174,51 +285,69 @@ std::string verifyReportMarkdown(const Json& r) {
   md << "## The model\n\n![The compiled model in three views](model.svg)\n\n"
      << modelSection(m, havePublished ? &published : nullptr) << "\n";
 
-  md << "## Agreement\n\nTolerances: ABA vs Simbody |a - b| <= " << g(r["settings"]["tol_simbody"])
-     << " (1 + |a|), ABA vs CRBA/RNEA <= " << g(r["settings"]["tol_crba"]) << " (1 + |a|); the relative difference is |a - b| / (1 + |a|).\n\n";
-  if (r["stance"]["available"]) {
+  md << "## Agreement\n\nA difference is judged against the size of the terms that were summed into the results (the "
+        "magnitudes of every load's generalized force, mapped through |M^-1|, and gravity's always; docs/verify.md §2): "
+        "ABA vs Simbody |a - b| <= "
+     << g(r["settings"]["tol_simbody"]) << " x scale, ABA vs CRBA/RNEA <= " << g(r["settings"]["tol_crba"])
+     << " x scale; the relative difference is |a - b| / scale.\n\n";
+  if (stance) {
     md << "### Stance load cases (" << r["settings"]["samples"].get<int>() << " samples)\n\n";
     for (auto c = r["stance"]["cases"].begin(); c != r["stance"]["cases"].end(); ++c)
       md << "- `" << c.key() << "`: " << c.value()["description"].get<std::string>() << "\n";
-    md << "\n" << agreementTable(r["stance"]["cases"], r["coordinates"], simbody) << "\n";
+    md << "\n" << agreementTable(r["stance"]["cases"], r["coordinates"], simbody) << "\n" << nonFiniteNotes(r["stance"]["cases"], true);
   }
   md << "### Random states (" << r["random_states"]["count"].get<int>() << ")\n\n";
   {
     Json wrapped = Json::object();
     wrapped["random"] = r["random_states"];
-    md << agreementTable(wrapped, r["coordinates"], simbody) << "\n";
+    md << agreementTable(wrapped, r["coordinates"], simbody) << "\n" << nonFiniteNotes(wrapped, false);
   }
-  md << "### Energy and power balance\n\n";
+  if (stance) md << torqueSection(r, simbody);
+
+  md << "## Energy and power balance\n\n";
   {
     MarkdownTable t;
     t.column("check").column("engine").column("value", Align::Right).column("tolerance", Align::Right).column("result");
     const Json& e = r["energy"];
-    for (const char* eng : {"simbody", "crba"}) {
-      if (!e["stance_energy_rel_diff"].contains(eng) || (std::string(eng) == "simbody" && !simbody)) continue;
-      for (const char* q : {"T", "V"}) {
-        const double v = val(e["stance_energy_rel_diff"][eng][q]);
-        t.row({std::string(q) + " vs ABA, relative, over stance", eng, general(v), g(e["stance_energy_rel_diff"]["tolerance"]),
-               passFail(v <= val(e["stance_energy_rel_diff"]["tolerance"]))});
-      }
+    if (e.contains("stance_energy_rel_diff"))
+      for (auto eng = e["stance_energy_rel_diff"].begin(); eng != e["stance_energy_rel_diff"].end(); ++eng)
+        for (const char* q : {"T", "V"}) {
+          const Json& c = eng.value()[q];
+          t.row({std::string(q) + " vs ABA over stance, relative to its terms", eng.key(), g(c["max_rel_diff"]), g(c["tolerance"]),
+                 passFail(flag(c, "pass"))});
+        }
+    for (auto eng = r["random_states"]["energy_rel_diff"].begin(); eng != r["random_states"]["energy_rel_diff"].end(); ++eng)
+      if (eng.key() != "simbody" || simbody)
+        for (const char* q : {"T", "V"}) {
+          const double v = val(eng.value()[q]);
+          t.row({std::string(q) + " vs ABA over the random states, relative to its terms", eng.key(), general(v),
+                 g(r["settings"]["tol_energy"]), passFail(v <= val(r["settings"]["tol_energy"]))});
+        }
+    if (e.contains("power_balance"))
+      for (auto p = e["power_balance"].begin(); p != e["power_balance"].end(); ++p)
+        t.row({"power balance |dE/dt - P| / sum |P_k|, all loads, " + g(p.value()["samples"]) + " samples", p.key(),
+               g(p.value()["max_rel_residual"]), g(r["settings"]["power_rel"]), passFail(flag(p.value(), "pass"))});
+    const Json& sim = e["simulation"];
+    for (auto s = sim["engines"].begin(); s != sim["engines"].end(); ++s) {
+      std::string drifts;
+      for (const auto& d : s.value()["drift_per_step"]) drifts += (drifts.empty() ? "" : " / ") + g(d);
+      t.row({"energy drift (J), passive " + g(sim["duration"]) + " s, RK4 at " + g(sim["step"]) + " s and halved: " +
+                 str(s.value(), "verdict"),
+             s.key(), drifts, "order >= " + g(r["settings"]["min_order"]), passFail(flag(s.value(), "pass"))});
     }
-    for (auto p = e["power_balance"].begin(); p != e["power_balance"].end(); ++p)
-      t.row({"power balance |dE/dt - P| / |P|, all loads", p.key(), g(p.value()["max_rel_residual"]),
-             g(r["settings"]["power_rel"]), passFail(p.value()["pass"])});
-    for (auto s = e["simulation"]["engines"].begin(); s != e["simulation"]["engines"].end(); ++s)
-      t.row({"energy drift, passive " + g(e["simulation"]["duration"]) + " s, RK4 " + g(e["simulation"]["step"]) + " s", s.key(),
-             g(s.value()["rel_drift"]), g(r["settings"]["energy_drift_rel"]), passFail(s.value()["pass"])});
-    if (e["simulation"].contains("max_abs_dq_aba_simbody"))
-      t.row({"max abs q difference, same integrator (rad)", "simbody", g(e["simulation"]["max_abs_dq_aba_simbody"]), "-", "-"});
-    t.row({"max abs q difference, same integrator (rad)", "crba", g(e["simulation"]["max_abs_dq_aba_crba"]), "-", "-"});
-    if (e["simulation"].contains("simbody_integrator") && e["simulation"]["simbody_integrator"].contains("max_abs_dq_vs_aba_rk4"))
+    if (sim.contains("max_abs_dq_aba_simbody"))
+      t.row({"max abs q difference, same integrator (rad)", "simbody", g(sim["max_abs_dq_aba_simbody"]), "-", "-"});
+    t.row({"max abs q difference, same integrator (rad)", "crba", g(sim["max_abs_dq_aba_crba"]), "-", "-"});
+    if (sim.contains("simbody_integrator") && sim["simbody_integrator"].contains("max_abs_dq_vs_aba_rk4"))
       t.row({"max abs q difference, Simbody's own integrator vs ABA + RK4 (rad)", "simbody",
-             g(e["simulation"]["simbody_integrator"]["max_abs_dq_vs_aba_rk4"]), "-", "-"});
+             g(sim["simbody_integrator"]["max_abs_dq_vs_aba_rk4"]), "-", "-"});
     md << t.str() << "\n![Energy over the passive simulation](fig-energy.svg)\n\n";
   }
 
-  md << "## Hinge inertias\n\nD = S^T I^A S of each joint from the ABA's inward pass (smallest over 17 poses), "
-        "against the model's inertia scale (largest diagonal of M, " << g(r["lint"]["inertia_scale"]) << " kg m^2). "
-        "The joint-space mass matrix's condition number at q = 0 is " << g(r["lint"]["mass_matrix_condition"]) << ".\n\n";
+  md << "## Hinge inertias\n\nD = S^T I^A S of each joint from the ABA's inward pass (smallest over "
+     << g(r["settings"]["hinge_probes"]) << " poses), against the model's inertia scale (largest rotational diagonal of M, "
+     << g(r["lint"]["inertia_scale"]) << " kg m^2). The joint-space mass matrix's condition number at q = 0 is "
+     << g(r["lint"]["mass_matrix_condition"]) << ".\n\n";
   {
     MarkdownTable t;
     t.column("joint").column("D (kg m^2)", Align::Right).column("M_ii (kg m^2)", Align::Right).column("D / scale", Align::Right);
@@ -234,21 +363,25 @@ std::string verifyReportMarkdown(const Json& r) {
     for (const auto& mode : r["helper_join_modes"]) {
       std::string faults;
       for (const auto& f : mode["faults"])
-        faults += (faults.empty() ? "" : "; ") + f["code"].get<std::string>() + " " + f["joint"].get<std::string>() + ": " +
-                  f["cause"].get<std::string>();
-      t.row({mode["mode"], std::to_string(mode["bodies"].get<int>()), g(mode["max_abs_qddot"]), mode["at_joint"],
-             mode["engines_agree"] ? "yes" : "no", escapeText(faults.empty() ? "none" : faults)});
+        faults += (faults.empty() ? "" : "; ") + str(f, "code") + " " + str(f, "joint") + ": " + str(f, "cause");
+      const bool ran = flag(mode, "ran");
+      const std::string agreeText = !ran ? "not run (no loads)"
+                                    : !mode.contains("engines_agree") ? "Simbody not built"
+                                    : flag(mode, "engines_agree") ? "yes" : "no";
+      t.row({str(mode, "mode"), std::to_string(mode["bodies"].get<int>()), ran ? g(mode["max_abs_qddot"]) : "-",
+             ran ? str(mode, "at_joint") : "-", agreeText, escapeText(faults.empty() ? "none" : faults)});
     }
     md << t.str() << "\n";
   }
   if (r.contains("isolation") && r["isolation"].value("reproduced", false)) {
     const Json& iso = r["isolation"];
-    md << "## Smallest failing case\n\nAt " << g(iso["percent"]) << " % of stance the disagreement survives with only the loads "
-       << iso["loads"].dump() << " and the bodies " << iso["bodies"].dump() << "; the worst joint is "
-       << iso["worst_joint"].get<std::string>() << " (relative difference " << g(iso["worst_rel_diff"]) << ").\n\n";
+    md << "## Smallest failing case\n\nAt " << g(iso["percent"]) << " % of stance the disagreement survives "
+       << (iso["loads"].empty() ? "with no load at all (the state alone)" : "with only the loads " + iso["loads"].dump())
+       << " and the bodies " << iso["bodies"].dump() << "; the worst joint is " << str(iso, "worst_joint")
+       << " (relative difference " << g(iso["worst_rel_diff"]) << ").\n\n";
   }
   if (r.contains("baseline")) {
-    md << "## Against the baseline `" << r["baseline"]["file"].get<std::string>() << "`\n\n";
+    md << "## Against the baseline `" << str(r["baseline"], "file") << "`\n\n";
     MarkdownTable t;
     t.column("case").column("joint").column("max abs q'' before", Align::Right).column("after", Align::Right).column("change", Align::Right);
     for (auto c = r["baseline"]["cases"].begin(); c != r["baseline"]["cases"].end(); ++c)
@@ -256,13 +389,14 @@ std::string verifyReportMarkdown(const Json& r) {
         t.row({c.key(), j.key(), g(j.value()["before"]), g(j.value()["after"]), g(j.value()["change"])});
     md << t.str() << "\n";
   }
-  if (r["stance"]["available"]) {
-    md << "## Accelerations over stance\n\nPer joint: q'' under all loads from each engine with the target spline's q'' "
-          "(as the thesis's Fig. 5.3.3-5.3.6), then the split by load component (ABA).\n\n";
+  if (stance) {
+    md << "## Accelerations and torques over stance\n\nPer joint: q'' under all loads from each engine with the target "
+          "spline's q'' (as the thesis's Fig. 5.3.3-5.3.6), the split by load component (ABA), and the joint torque.\n\n";
     for (const auto& c : r["coordinates"]) {
       const std::string coord = c;
       md << "### " << escapeText(coord) << "\n\n![q'' of " << escapeText(coord) << " over stance](" << figureName("qddot", coord)
-         << ")\n\n![q'' of " << escapeText(coord) << " by load component](" << figureName("split", coord) << ")\n\n";
+         << ")\n\n![q'' of " << escapeText(coord) << " by load component](" << figureName("split", coord) << ")\n\n![torque of "
+         << escapeText(coord) << " over stance](" << figureName("torque", coord) << ")\n\n";
     }
   }
   md << "## Settings\n\n";

@@ -38,6 +38,7 @@ loads::StanceLoads balanceLoads(const Model& m, const loads::StanceLoads& in, co
     }
   }
   loads::StanceLoads out = in;
+  out.torques = loads::TorqueSource::Given;
   out.torque.clear();
   for (const auto& [joint, values] : tau) {
     std::vector<double> nm = values;

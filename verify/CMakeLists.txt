@@ -5,9 +5,16 @@ add_library(fmbs_verify STATIC
   Lint.cpp
   EngineSet.cpp
   Comparison.cpp
+  TermScale.cpp
   StanceCases.cpp
+  StanceRun.cpp
   RandomStates.cpp
   Energy.cpp
+  Plausibility.cpp
+  DynamicFindings.cpp
+  HelperModes.cpp
+  RootCause.cpp
+  Verdict.cpp
   Isolation.cpp
   Verify.cpp
   Baseline.cpp

@@ -4,10 +4,12 @@
 
 namespace footmbs::verify {
 
-Json num(double x) {
-  if (std::isfinite(x)) return Json(x);
-  if (std::isnan(x)) return Json("NaN");
-  return Json(x > 0 ? "Inf" : "-Inf");
+double relativeDifference(double a, double b, double scale) {
+  if (!std::isfinite(a) || !std::isfinite(b)) return INFINITY;
+  const double d = std::abs(a - b);
+  if (d == 0) return 0;
+  if (!(scale >= 0)) return INFINITY;   // an unmeasurable scale never lets a difference pass
+  return d / scale;   // a zero scale with a non-zero difference is an infinite one
 }
 
 std::string coordinateName(const Model& m, int v) {
@@ -20,14 +22,17 @@ std::string coordinateName(const Model& m, int v) {
   return "?";
 }
 
-void Agreement::add(const DynamicsResult out[kEngines], double at) {
+void Agreement::add(const DynamicsResult out[kEngines], double at, const Eigen::VectorXd& scale) {
+  ++count_;
   for (int i = 0; i < m_.nv; ++i) {
     JointAgreement& ja = joints_[i];
+    ja.measured = true;
     const double a = out[kAba].qddot[i];
     for (int e = 0; e < kEngines; ++e) {
       if (e == kSimbody && !haveSimbody_) continue;
       const double b = out[e].qddot[i];
       if (!std::isfinite(b)) {
+        if (!ja.non_finite[e]) ja.first_non_finite_at[e] = at;
         ja.non_finite[e] = true;
         continue;
       }
@@ -35,35 +40,39 @@ void Agreement::add(const DynamicsResult out[kEngines], double at) {
         ja.max_abs[e] = std::abs(b);
         if (e == kAba) ja.peak_at = at;
       }
-      if (e == kAba) continue;
-      const double d = std::abs(a - b);
-      const double rel = std::isfinite(a) ? d / (1 + std::abs(a)) : INFINITY;
-      ja.max_abs_diff[e] = std::max(ja.max_abs_diff[e], d);
-      if (rel > ja.max_rel_diff[e] || std::isnan(rel)) {
-        ja.max_rel_diff[e] = std::isnan(rel) ? INFINITY : rel;
+      if (e == kAba || !std::isfinite(a)) continue;
+      const double rel = relativeDifference(a, b, scale[i]);
+      ja.max_abs_diff[e] = std::max(ja.max_abs_diff[e], std::abs(a - b));
+      if (rel > ja.max_rel_diff[e]) {
+        ja.max_rel_diff[e] = rel;
         ja.worst_at[e] = at;
+        ja.scale_at_worst[e] = scale[i];
       }
     }
   }
 }
 
 bool Agreement::passes(double tolSimbody, double tolCrba) const {
+  if (!haveSimbody_) return false;
   for (const JointAgreement& ja : joints_) {
     for (int e = 0; e < kEngines; ++e)
-      if (ja.non_finite[e] && (e != kSimbody || haveSimbody_)) return false;
+      if (ja.non_finite[e]) return false;
     if (!(ja.max_rel_diff[kCrba] <= tolCrba)) return false;
-    if (haveSimbody_ && !(ja.max_rel_diff[kSimbody] <= tolSimbody)) return false;
+    if (!(ja.max_rel_diff[kSimbody] <= tolSimbody)) return false;
   }
-  return haveSimbody_;
+  return true;
 }
 
 double Agreement::worstRel(int e, int* coord) const {
   double w = 0;
-  for (int i = 0; i < static_cast<int>(joints_.size()); ++i)
-    if (joints_[i].max_rel_diff[e] > w || (joints_[i].non_finite[e] && w < INFINITY)) {
-      w = joints_[i].non_finite[e] ? INFINITY : joints_[i].max_rel_diff[e];
+  for (int i = 0; i < static_cast<int>(joints_.size()); ++i) {
+    const bool bad = joints_[i].non_finite[e] || joints_[i].non_finite[kAba];
+    const double r = bad ? INFINITY : joints_[i].max_rel_diff[e];
+    if (r > w) {
+      w = r;
       if (coord) *coord = i;
     }
+  }
   return w;
 }
 
@@ -84,21 +93,29 @@ Json Agreement::toJson(double tolSimbody, double tolCrba) const {
   for (int i = 0; i < m_.nv; ++i) {
     const JointAgreement& ja = joints_[i];
     Json j = Json::object();
-    Json maxAbs = Json::object();
-    for (int e = 0; e < kEngines; ++e)
-      if (e != kSimbody || haveSimbody_) maxAbs[engineName(e)] = ja.non_finite[e] ? num(NAN) : num(ja.max_abs[e]);
+    Json maxAbs = Json::object(), nonFinite = Json::object();
+    for (int e = 0; e < kEngines; ++e) {
+      if (e == kSimbody && !haveSimbody_) continue;
+      maxAbs[engineName(e)] = ja.non_finite[e] ? num(NAN) : num(ja.max_abs[e]);
+      if (ja.non_finite[e]) nonFinite[engineName(e)] = ja.first_non_finite_at[e];
+    }
     j["max_abs_qddot"] = maxAbs;
+    if (!nonFinite.empty()) j["first_non_finite_at"] = nonFinite;
     j["peak_at"] = ja.peak_at;
     const double tol[kEngines] = {0, tolCrba, tolSimbody};
     for (int e : {kCrba, kSimbody}) {
       if (e == kSimbody && !haveSimbody_) continue;
       const bool bad = ja.non_finite[e] || ja.non_finite[kAba];
-      j[std::string("aba_vs_") + engineName(e)] = {
-          {"max_abs_diff", bad ? num(NAN) : num(ja.max_abs_diff[e])},
-          {"max_rel_diff", bad ? num(NAN) : num(ja.max_rel_diff[e])},
-          {"worst_at", ja.worst_at[e]},
-          {"tolerance", tol[e]},
-          {"pass", !bad && ja.max_rel_diff[e] <= tol[e]}};
+      Json cmp = {{"max_abs_diff", bad ? num(NAN) : num(ja.max_abs_diff[e])},
+                  {"max_rel_diff", bad ? num(INFINITY) : num(ja.max_rel_diff[e])},
+                  {"tolerance", tol[e]},
+                  {"pass", !bad && ja.max_rel_diff[e] <= tol[e]}};
+      // Where the worst difference is only stated when one was measured there.
+      if (!bad) {
+        cmp["worst_at"] = ja.worst_at[e];
+        cmp["scale_at_worst"] = ja.scale_at_worst[e];
+      }
+      j[std::string("aba_vs_") + engineName(e)] = cmp;
     }
     out[coordinateName(m_, i)] = j;
   }

@@ -2,10 +2,13 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
+#include "generator/common/NumberText.h"
 #include "generator/model/TissueLaw.h"
 #include "targets/simbody/SimbodyEngine.h"
 #include "verify/Comparison.h"
+#include "verify/TermScale.h"
 
 namespace footmbs::verify {
 
@@ -51,103 +54,169 @@ double totalEnergy(EngineSet& es, int engine, const State& s, const Loading& l) 
   return out.kinetic_energy + out.potential_energy;
 }
 
-double appliedPower(EngineSet& es, const State& s, const Loading& l) {
+double powerScale(EngineSet& es, const State& s, const Loading& l) {
   const Model& m = es.model();
-  double P = 0;
+  auto& am = es.abaModel();
+  auto& ad = es.abaData();
+  double S = 0;
   for (const Joint& j : m.joints) {
     if (j.type != JointType::Revolute) continue;
     const double w = s.v[j.v_index];
-    if (l.tau.size()) P += l.tau[j.v_index] * w;
-    if (l.joint_springs) P -= j.damping * w * w;   // the spring part is in V
+    if (l.tau.size()) S += std::abs(l.tau[j.v_index] * w);
+    if (l.joint_springs) S += std::abs(j.damping * w * w) + std::abs(j.stiffness * (s.q[j.q_index] - j.q_rest) * w);
   }
+  Vec3 p, v;
   for (const StationForce& f : l.station_forces) {
-    Vec3 p, v;
-    aba::stationKinematics(es.abaModel(), es.abaData(), s, f.body, f.p_BoS_B, p, v);
-    P += f.f_G.dot(v);
+    aba::stationKinematics(am, ad, s, f.body, f.p_BoS_B, p, v);
+    S += std::abs(f.f_G.dot(v));
   }
-  if (l.tissue.enabled) {
+  if (l.tissue.enabled)
     for (std::size_t i = 0; i < m.sites.size(); ++i) {
       const ContactSite& site = m.sites[i];
-      Vec3 p, v;
-      aba::stationKinematics(es.abaModel(), es.abaData(), s, site.body, site.p_BoS_B, p, v);
+      aba::stationKinematics(am, ad, s, site.body, site.p_BoS_B, p, v);
       const double off = l.tissue.offset.empty() ? 0 : l.tissue.offset[i];
-      const double offRate = l.tissue.offset_rate.empty() ? 0 : l.tissue.offset_rate[i];
-      const double F = tissueForce(site, p.z() - l.tissue.ground_z + off, v.z() + offRate);
-      P += -F * v.z();
+      const double rate = l.tissue.offset_rate.empty() ? 0 : l.tissue.offset_rate[i];
+      S += std::abs(tissueForce(site, p.z() - l.tissue.ground_z + off, v.z() + rate) * v.z());
     }
+  for (std::size_t b = 0; b < m.bodies.size(); ++b) {
+    aba::stationKinematics(am, ad, s, static_cast<int>(b), m.bodies[b].p_BoBcm_B, p, v);
+    S += std::abs(m.bodies[b].mass * l.gravity_G.dot(v));
   }
   if (!m.bodies.empty()) {
-    // The base wrench acts on the root body at its origin.
-    Vec3 p, v;
-    aba::stationKinematics(es.abaModel(), es.abaData(), s, 0, Vec3::Zero(), p, v);
-    P += l.base_force_G.dot(v);
-    // A welded root does not turn; a free root's angular velocity is its first speeds.
+    aba::stationKinematics(am, ad, s, 0, Vec3::Zero(), p, v);
+    S += std::abs(l.base_force_G.dot(v));
     const Joint& root = m.joints[m.bodies[0].parent_joint];
-    if (root.type == JointType::Free) P += l.base_moment_G.dot(s.v.segment<3>(root.v_index));
+    if (root.type == JointType::Free) S += std::abs(l.base_moment_G.dot(s.v.segment<3>(root.v_index)));
   }
-  return P;
+  return S;
 }
 
-double powerResidual(EngineSet& es, int engine, const State& s, const Loading& l, double h, double floor) {
-  State fwd = s, back = s;
-  rk4Step(es, engine, l, h, fwd);
-  rk4Step(es, engine, l, -h, back);
-  const double dEdt = (totalEnergy(es, engine, fwd, l) - totalEnergy(es, engine, back, l)) / (2 * h);
-  const double P = appliedPower(es, s, l);
-  return std::abs(dEdt - P) / std::max({std::abs(P), std::abs(dEdt), floor});
+PowerResidual powerResidual(EngineSet& es, int engine, const State& s, const Loading& l, double h) {
+  const auto centralDifference = [&](double step) {
+    State fwd = s, back = s;
+    rk4Step(es, engine, l, step, fwd);
+    rk4Step(es, engine, l, -step, back);
+    return (totalEnergy(es, engine, fwd, l) - totalEnergy(es, engine, back, l)) / (2 * step);
+  };
+  PowerResidual r;
+  // Richardson: the central difference's h^2 term cancels, leaving O(h^4).
+  r.dEdt = (4 * centralDifference(h) - centralDifference(2 * h)) / 3;
+  r.power = aba::mechanicalPower(es.abaModel(), es.abaData(), s, l);
+  r.scale = powerScale(es, s, l);
+  r.rel = relativeDifference(r.dEdt, r.power, r.scale);
+  return r;
 }
 
-Json passiveSimulation(EngineSet& es, const State& s0, const Settings& st, bool* ok, std::string* why) {
+namespace {
+
+struct DriftRun {
+  double drift = 0;        // max |E(t) - E(0)| over the run, J
+  double max_kinetic = 0;  // J
+  bool finite = true;
+  std::vector<Eigen::VectorXd> q;   // every step's q (kept for the run at sim_step only)
+  Json energy = Json::array();      // E at the plotted times
+};
+
+DriftRun integrate(EngineSet& es, int e, const State& s0, const Loading& l, double h, int steps, int every, bool keep) {
+  DriftRun r;
+  State s = s0;
+  const double E0 = totalEnergy(es, e, s, l);
+  r.finite = std::isfinite(E0);
+  r.energy.push_back(num(E0));
+  if (keep) r.q.push_back(s.q);
+  DynamicsResult out = aba::makeResult(es.abaModel());
+  for (int k = 1; k <= steps && r.finite; ++k) {
+    rk4Step(es, e, l, h, s);
+    es.runOne(e, s, l, out);
+    const double E = out.kinetic_energy + out.potential_energy;
+    r.finite = std::isfinite(E) && s.q.allFinite();
+    r.drift = std::max(r.drift, std::abs(E - E0));
+    r.max_kinetic = std::max(r.max_kinetic, out.kinetic_energy);
+    if (keep && k % every == 0) r.energy.push_back(num(E));
+    if (keep) r.q.push_back(s.q);
+  }
+  if (!r.finite) r.drift = INFINITY;
+  return r;
+}
+
+}  // namespace
+
+Json passiveSimulation(EngineSet& es, const State& s0, const Settings& st, bool* ok, std::vector<std::string>* failures) {
   const Model& m = es.model();
   Loading l;
   l.gravity_G = m.gravity_G;
   l.joint_springs = false;
   l.tau = Eigen::VectorXd::Zero(m.nv);
-  const int steps = static_cast<int>(std::lround(st.sim_duration / st.sim_step));
+  const int steps = std::max(1, static_cast<int>(std::lround(st.sim_duration / st.sim_step)));
   const int every = std::max(1, steps / 200);   // samples kept for the plot
 
   Json out = Json::object();
   out["duration"] = st.sim_duration;
   out["step"] = st.sim_step;
-  out["integrator"] = "fixed-step RK4, the same for every engine";
+  out["integrator"] = "fixed-step RK4, the same for every engine, at the step, half of it and, when needed, a quarter";
   Json times = Json::array();
   for (int k = 0; k <= steps; k += every) times.push_back(k * st.sim_step);
   out["t"] = times;
 
+  constexpr double kEps = std::numeric_limits<double>::epsilon();
   std::vector<std::vector<Eigen::VectorXd>> traj(kEngines);
   *ok = true;
   for (int e = 0; e < kEngines; ++e) {
     if (e == kSimbody && !es.hasSimbody()) continue;
-    State s = s0;
-    const double E0 = totalEnergy(es, e, s, l);
-    double maxDrift = 0, maxT = 0;
-    Json energy = Json::array({num(E0)});
-    bool finite = std::isfinite(E0);
-    traj[e].push_back(s.q);
-    for (int k = 1; k <= steps && finite; ++k) {
-      rk4Step(es, e, l, st.sim_step, s);
-      DynamicsResult r = aba::makeResult(es.abaModel());
-      es.runOne(e, s, l, r);
-      const double E = r.kinetic_energy + r.potential_energy;
-      finite = std::isfinite(E) && s.q.allFinite();
-      maxDrift = std::max(maxDrift, std::abs(E - E0));
-      maxT = std::max(maxT, r.kinetic_energy);
-      if (k % every == 0) energy.push_back(num(E));
-      traj[e].push_back(s.q);
+    DriftRun run = integrate(es, e, s0, l, st.sim_step, steps, every, true);
+    traj[e] = std::move(run.q);
+    while (run.energy.size() < times.size()) run.energy.push_back(num(NAN));   // past a blow-up
+    // The energy's own rounding: its terms' size, accumulated over the steps.
+    const double scale = potentialScale(m, s0, false) + run.max_kinetic;
+    Json drifts = Json::array({num(run.drift)}), floors = Json::array();
+    double last = run.drift, order = NAN, floor = st.drift_floor * kEps * scale * std::sqrt(steps);
+    floors.push_back(num(floor));
+    bool pass = false;
+    std::string how;
+    if (run.finite) {
+      double h = st.sim_step;
+      int n = steps;
+      for (int level = 1; level <= 2 && !pass; ++level) {
+        if (last <= floor) {
+          pass = true;
+          how = "at the rounding floor";
+          break;
+        }
+        h /= 2;
+        n *= 2;
+        const double finer = integrate(es, e, s0, l, h, n, every, false).drift;
+        drifts.push_back(num(finer));
+        floor = st.drift_floor * kEps * scale * std::sqrt(n);
+        floors.push_back(num(floor));
+        order = std::log2(last / finer);
+        last = finer;
+        if (finer <= floor) {
+          pass = true;
+          how = "at the rounding floor";
+        } else if (order >= st.min_order) {
+          pass = true;
+          how = "converges at order " + formatNumber(order, 3);
+        }
+      }
+      if (!pass) how = "does not converge (order " + formatNumber(order, 3) + " on the last halving)";
+    } else {
+      how = "left the finite numbers";
     }
-    // A run that left the finite numbers stops there; the rest of its curve is NaN.
-    while (energy.size() < times.size()) energy.push_back(num(NAN));
-    const double rel = maxDrift / std::max(maxT, 1e-12);
-    out["engines"][engineName(e)] = {{"energy", energy},
-                                     {"E0", num(E0)},
-                                     {"max_abs_drift", num(finite ? maxDrift : NAN)},
-                                     {"rel_drift", num(finite ? rel : NAN)},
-                                     {"max_kinetic", num(maxT)},
-                                     {"finite", finite},
-                                     {"pass", finite && rel <= st.energy_drift_rel}};
-    if (!finite || rel > st.energy_drift_rel) {
+    out["engines"][engineName(e)] = {{"energy", run.energy},
+                                     {"E0", run.energy.front()},
+                                     {"drift_per_step", drifts},
+                                     {"rounding_floor", floors},
+                                     {"energy_scale", num(scale)},
+                                     {"rel_drift", num(run.finite ? run.drift / scale : NAN)},
+                                     {"order", num(order)},
+                                     {"max_kinetic", num(run.max_kinetic)},
+                                     {"finite", run.finite},
+                                     {"verdict", how},
+                                     {"pass", pass}};
+    if (!pass) {
       *ok = false;
-      *why = std::string(engineName(e)) + (finite ? " drifts in energy" : " left the finite numbers");
+      failures->push_back(std::string(engineName(e)) + ": " + how + ", drift " + formatNumber(run.drift) + " J at " +
+                          formatNumber(st.sim_step) + " s steps");
     }
   }
   // Trajectories through the same integrator must coincide to rounding.
@@ -167,11 +236,11 @@ Json passiveSimulation(EngineSet& es, const State& s0, const Settings& st, bool*
     if (!*ok) {
       out["simbody_integrator"] = {{"skipped", "the fixed-step simulations already failed"}};
     } else try {
-      const auto ref = es.simbody()->simulate(s0, l, st.sim_duration, st.sim_step, 1e-10);
+      const auto ref = es.simbody()->simulate(s0, l, st.sim_duration, st.sim_step, st.reference_accuracy);
       double d = 0;
       const std::size_t n = std::min(ref.q.size(), traj[kAba].size());
       for (std::size_t k = 0; k < n; ++k) d = std::max(d, (ref.q[k] - traj[kAba][k]).cwiseAbs().maxCoeff());
-      out["simbody_integrator"] = {{"integrator", "Simbody RungeKuttaMersonIntegrator, accuracy 1e-10"},
+      out["simbody_integrator"] = {{"integrator", "Simbody RungeKuttaMersonIntegrator, accuracy " + formatNumber(st.reference_accuracy)},
                                    {"max_abs_dq_vs_aba_rk4", num(n == traj[kAba].size() ? d : NAN)}};
     } catch (const std::exception& e) {
       out["simbody_integrator"] = {{"error", e.what()}};

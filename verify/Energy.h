@@ -1,32 +1,48 @@
 #pragma once
-// Energy checks: the power balance at stance samples, and a passive forward simulation
-// in which every engine's q'' goes through the same integrator, with Simbody's own
-// integrator as an independent reference.
+// Energy checks. Each engine's accelerations must be consistent with its own kinetic
+// and potential energy: under gravity alone T + V is conserved, and under any loads
+// d(T + V)/dt equals the power of the non-conservative loads. Both are judged by
+// convergence against the integrator's own truncation, never by an absolute number:
+// RK4's energy error falls 16-fold per halving of the step, an engine inconsistent with
+// its own energy leaves an error that does not fall.
+#include <string>
+
 #include "generator/common/Json.h"
 #include "verify/EngineSet.h"
 #include "verify/Settings.h"
 
 namespace footmbs::verify {
 
-// One fixed-step RK4 step of engine e's dynamics under a frozen loading.
+// One fixed-step RK4 step of engine e's dynamics under a frozen loading (h may be < 0).
 void rk4Step(EngineSet& es, int engine, const Loading& l, double h, State& s);
 
 // Total mechanical energy T + V of engine e at a state.
 double totalEnergy(EngineSet& es, int engine, const State& s, const Loading& l);
 
-// Power of the non-conservative loads (torques, station forces, tissue, dampers, base
-// wrench) at a state, from the ABA's kinematics.
-double appliedPower(EngineSet& es, const State& s, const Loading& l);
+// The sum of the magnitudes of every load's power at a state (torques, springs,
+// dampers, station forces, tissue, base wrench, gravity on each body): the size of the
+// terms a power balance sums, so its residual is judged against it.
+double powerScale(EngineSet& es, const State& s, const Loading& l);
+
+struct PowerResidual {
+  double dEdt = 0, power = 0, scale = 0;
+  double rel = 0;   // |dE/dt - P| / scale
+};
+// dE/dt of engine e's own trajectory by a central difference of RK4 steps of +-h and
+// +-2h, Richardson-extrapolated (error O(h^4)), against P from the ABA's mechanicalPower.
+PowerResidual powerResidual(EngineSet& es, int engine, const State& s, const Loading& l, double h);
 
 struct PowerBalance {
-  double max_rel_residual[kEngines] = {0, 0, 0};
-  double worst_at[kEngines] = {0, 0, 0};
+  double max_rel_residual[kEngines] = {};
+  double worst_at[kEngines] = {};
+  int samples = 0;
 };
-// |dE/dt - P| / max(|P|, |dE/dt|, floor) at one state, for engine e; dE/dt by a central
-// difference of the engine's own trajectory.
-double powerResidual(EngineSet& es, int engine, const State& s, const Loading& l, double h, double floor);
 
-// The passive simulation: gravity only, no springs, from `s0` at rest.
-Json passiveSimulation(EngineSet& es, const State& s0, const Settings& settings, bool* ok, std::string* why);
+// The passive simulation: gravity only, no springs, from `s0` at rest, through the same
+// RK4 for every engine at sim_step and sim_step / 2 (and / 4 when needed), with
+// Simbody's own error-controlled integrator as an independent reference. `failures`
+// gets one line per engine that fails.
+Json passiveSimulation(EngineSet& es, const State& s0, const Settings& settings, bool* ok,
+                       std::vector<std::string>* failures);
 
 }  // namespace footmbs::verify

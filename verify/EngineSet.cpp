@@ -47,6 +47,33 @@ void EngineSet::runOne(int engine, const State& s, const Loading& l, DynamicsRes
   }
 }
 
+void EngineSet::inverseDynamics(int engine, const State& s, const Eigen::VectorXd& qddot, const Loading& l,
+                                Eigen::VectorXd& tau) {
+  switch (engine) {
+    case kAba: aba::inverseDynamics(abaModel_, abaData_, s, qddot, l, tau); return;
+    case kCrba:
+      aba::massMatrix(abaModel_, abaData_, s, M_);
+      aba::biasForces(abaModel_, abaData_, s, l, h_);
+      tau = M_ * qddot + h_;
+      return;
+    case kSimbody:
+      tau.setConstant(model_.nv, std::numeric_limits<double>::quiet_NaN());
+      if (!simbody_) return;
+      try {
+        if (!s.q.allFinite() || !s.v.allFinite() || !qddot.allFinite()) return;
+        tau = simbody_->inverseDynamics(s, qddot, l);
+      } catch (const std::exception&) {
+        tau.setConstant(model_.nv, std::numeric_limits<double>::quiet_NaN());
+      }
+      return;
+  }
+}
+
+const Eigen::MatrixXd& EngineSet::massMatrix(const State& s) {
+  aba::massMatrix(abaModel_, abaData_, s, M_);
+  return M_;
+}
+
 void EngineSet::run(const State& s, const Loading& l, DynamicsResult out[kEngines]) {
   for (int e = 0; e < kEngines; ++e) runOne(e, s, l, out[e]);
 }

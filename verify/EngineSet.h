@@ -32,6 +32,16 @@ public:
   void run(const State& s, const Loading& l, DynamicsResult out[kEngines]);
   void runOne(int engine, const State& s, const Loading& l, DynamicsResult& out);
 
+  // Engine e's own inverse dynamics: the generalized forces that give `qddot` at `s`
+  // under the loads of `l` other than its tau (ABA side: our RNEA on the ABA's frames;
+  // CRBA path: M qddot + h; Simbody: calcResidualForceIgnoringConstraints). NaN where
+  // the engine cannot evaluate the state.
+  void inverseDynamics(int engine, const State& s, const Eigen::VectorXd& qddot, const Loading& l,
+                       Eigen::VectorXd& tau);
+
+  // The joint-space mass matrix M(q) from the CRBA path.
+  const Eigen::MatrixXd& massMatrix(const State& s);
+
   aba::AbaModel& abaModel() { return abaModel_; }
   aba::AbaData& abaData() { return abaData_; }
   sim::SimbodyEngine* simbody() { return simbody_.get(); }
@@ -42,6 +52,8 @@ private:
   aba::AbaData abaData_;
   std::unique_ptr<sim::SimbodyEngine> simbody_;
   std::string simbodyError_;
+  Eigen::MatrixXd M_;
+  Eigen::VectorXd h_;
 };
 
 }  // namespace footmbs::verify

@@ -1,8 +1,9 @@
 #include "verify/Finding.h"
 
 #include <algorithm>
-#include <cmath>
 #include <tuple>
+
+#include "generator/common/NumberText.h"
 
 namespace footmbs::verify {
 
@@ -17,6 +18,7 @@ const char* toString(Severity s) {
 
 Json Finding::toJson() const {
   Json j = Json::object();
+  j["id"] = id;
   j["code"] = code;
   j["severity"] = toString(severity);
   j["joint"] = joint;
@@ -28,8 +30,10 @@ Json Finding::toJson() const {
   j["cause"] = cause;
   j["fix"] = fix;
   Json ev = Json::object();
-  for (const auto& [k, v] : evidence) ev[k] = std::isfinite(v) ? Json(v) : Json(std::isnan(v) ? "NaN" : (v > 0 ? "Inf" : "-Inf"));
+  for (const auto& [k, v] : evidence) ev[k] = jsonNumber(v);
   j["evidence"] = ev;
+  j["root_cause"] = root;
+  j["caused_by"] = caused_by;
   return j;
 }
 

@@ -5,11 +5,13 @@
 #include "loads/src/StanceLoads.h"
 #include "verify/Comparison.h"
 #include "verify/EngineSet.h"
+#include "verify/TermScale.h"
 
 namespace footmbs::verify {
 
-void buildCombined(const Model& m, const loads::Sample& s, const std::set<LoadCase>& parts, State& state, Loading& l) {
-  buildCase(m, s, LoadCase::All, state, l);
+void buildCombined(const Model& m, const loads::Sample& s, const std::set<LoadCase>& parts, State& state, Loading& l,
+                   const Eigen::VectorXd* tau) {
+  buildCase(m, s, LoadCase::All, state, l, tau);
   if (!parts.count(LoadCase::Velocity)) state.v.setZero();
   if (!parts.count(LoadCase::Gravity)) l.gravity_G.setZero();
   if (!parts.count(LoadCase::Torques)) l.tau.setZero();
@@ -64,7 +66,7 @@ bool enginesDisagree(const Model& m, const State& st, const Loading& l, const Se
   for (auto& o : out) o = aba::makeResult(es.abaModel());
   es.run(st, l, out);
   Agreement ag(m, es.hasSimbody());
-  ag.add(out, 0);
+  ag.add(out, 0, accelerationScale(es, st, l, out[kAba].qddot));
   int coord = -1;
   const double relS = es.hasSimbody() ? ag.worstRel(kSimbody, &coord) : 0;
   int coordC = -1;
@@ -104,13 +106,13 @@ void restrict(const Model& full, const Model& red, const State& fs, const Loadin
 
 }  // namespace
 
-Json bisectDisagreement(const Model& m, const loads::Sample& sample, const Settings& s) {
+Json bisectDisagreement(const Model& m, const loads::Sample& sample, const Settings& s, const Eigen::VectorXd* tau) {
   const std::vector<LoadCase> all = {LoadCase::Gravity, LoadCase::Velocity, LoadCase::Torques, LoadCase::Grf,
                                      LoadCase::Tissue};
   std::set<LoadCase> parts(all.begin(), all.end());
   State st;
   Loading l;
-  buildCombined(m, sample, parts, st, l);
+  buildCombined(m, sample, parts, st, l, tau);
   Json out = Json::object();
   out["percent"] = sample.percent;
   if (!enginesDisagree(m, st, l, s)) {
@@ -123,10 +125,10 @@ Json bisectDisagreement(const Model& m, const loads::Sample& sample, const Setti
     trial.erase(c);
     State ts;
     Loading tl;
-    buildCombined(m, sample, trial, ts, tl);
+    buildCombined(m, sample, trial, ts, tl, tau);
     if (enginesDisagree(m, ts, tl, s)) parts = trial;
   }
-  buildCombined(m, sample, parts, st, l);
+  buildCombined(m, sample, parts, st, l, tau);
   // Then bodies: prune subtrees, deepest first, while the reduced case still fails.
   Model cur = m;
   State cs = st;

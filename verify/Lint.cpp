@@ -5,10 +5,12 @@
 #include <cmath>
 #include <limits>
 #include <random>
-#include <sstream>
 
+#include "generator/common/NumberText.h"
+#include "generator/model/Geometry.h"
 #include "loads/src/StanceLoads.h"
 #include "targets/aba/Aba.h"
+#include "verify/Plausibility.h"
 
 namespace footmbs::verify {
 
@@ -16,57 +18,46 @@ namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
-std::string fmt(double v) {
-  std::ostringstream s;
-  s.precision(4);
-  s << v;
-  return s.str();
+std::string fmt(double v) { return formatNumber(v, 4); }
+
+std::string pick(const std::map<std::string, std::vector<std::string>>& d, const std::string& key,
+                 const std::string& prefer) {
+  auto it = d.find(key);
+  if (it == d.end() || it->second.empty()) return "";
+  if (!prefer.empty())
+    for (const std::string& p : it->second)
+      if (p.find(prefer) != std::string::npos) return p;
+  return it->second.front();
 }
 
-// Where a finding points: into the anatomy file (through the model's provenance) when
-// the model was compiled from one, else into the compiled model file itself.
-struct Locator {
-  const Model& m;
-  bool modelInput;
-  const char* input() const { return modelInput ? "model" : "anatomy"; }
-  static std::string pick(const std::map<std::string, std::vector<std::string>>& d, const std::string& key,
-                          const std::string& prefer) {
-    auto it = d.find(key);
-    if (it == d.end() || it->second.empty()) return "";
-    if (!prefer.empty())
-      for (const std::string& p : it->second)
-        if (p.find(prefer) != std::string::npos) return p;
-    return it->second.front();
-  }
-  std::string body(const Body& b, const std::string& field, const std::string& prefer = "") const {
-    if (modelInput) return "/bodies/" + std::to_string(&b - &m.bodies[0]) + "/" + field;
-    return pick(b.derived_from, field, prefer);
-  }
-  std::string joint(const Joint& j, const std::string& field, const std::string& prefer = "") const {
-    if (modelInput) return "/joints/" + std::to_string(&j - &m.joints[0]) + "/" + field;
-    return pick(j.derived_from, field, prefer);
-  }
-  std::string site(const ContactSite& c, const std::string& field, const std::string& prefer = "") const {
-    if (modelInput) return "/sites/" + std::to_string(&c - &m.sites[0]) + "/" + field;
-    return pick(c.derived_from, field, prefer);
-  }
-};
-
-Vec3 principalMoments(const Mat3& I) {
-  Eigen::SelfAdjointEigenSolver<Mat3> es(I, Eigen::EigenvaluesOnly);
-  return es.eigenvalues();  // ascending
-}
-
-bool isAncestor(const Model& m, int ancestor, int body) {
-  for (int b = body; b != kGround; b = m.joints[m.bodies[b].parent_joint].parent)
-    if (b == ancestor) return true;
-  return false;
-}
+bool isRevolute(const Joint& j) { return j.type == JointType::Revolute; }
 
 // Joint point and axis in G at q = 0 (all bodies have identity orientation there).
 void jointLineAtZero(const Model& m, const std::vector<Vec3>& p_GoBo_G, const Joint& j, Vec3& p_GoJo_G, Vec3& axis_G) {
   p_GoJo_G = (j.parent == kGround ? Vec3::Zero() : p_GoBo_G[j.parent]) + j.p_PoJo_P;
   axis_G = j.axis_P;
+}
+
+// Joint `a` and its descendant joint `j` turn about one line, and every mass that `a`
+// moves, `j` moves too: their motions coincide, and the pair is one degree of freedom
+// counted twice. (A massless connector that carries other massive branches as well, as
+// the thesis's 2T_3T carries 2T_1T, moves them with its own joint alone: two distinct
+// motions about one line, which is sound.)
+bool coincidentMotion(const Model& m, const std::vector<Vec3>& p_GoBo_G, const Joint& a, const Joint& j,
+                      const Settings& s, double totalMass) {
+  if (&a == &j || !isRevolute(a) || !isRevolute(j) || j.parent == kGround) return false;
+  if (a.degenerate_axis || j.degenerate_axis || a.axis_P.norm() < s.zero_axis || j.axis_P.norm() < s.zero_axis) return false;
+  if (!isAncestor(m, a.child, j.parent)) return false;
+  Vec3 pa, aa, pj, aj;
+  jointLineAtZero(m, p_GoBo_G, a, pa, aa);
+  jointLineAtZero(m, p_GoBo_G, j, pj, aj);
+  if (aa.normalized().cross(aj.normalized()).norm() >= s.coaxial_angle) return false;
+  if (distanceToLine(pj, pa, aa) >= s.coaxial_offset) return false;
+  for (std::size_t b = 0; b < m.bodies.size(); ++b)
+    if (isAncestor(m, a.child, static_cast<int>(b)) && !isAncestor(m, j.child, static_cast<int>(b)) &&
+        m.bodies[b].mass > s.massless_rel * totalMass)
+      return false;
+  return true;
 }
 
 void checkInertias(const Model& m, const Locator& loc, const Settings& s, double totalMass, LintResult& r) {
@@ -136,7 +127,7 @@ void explainSingularHinge(const Model& m, const Locator& loc, int ji, const Sett
   const int c = j.child;
   const double sub = subtreeMass(m, c);
   f.body = m.bodies[c].name;
-  if (j.degenerate_axis || j.axis_P.norm() == 0) {
+  if (j.degenerate_axis || j.axis_P.norm() < s.zero_axis) {
     f.cause = "joint " + j.name + " has a zero axis: its motion subspace S is zero, so D = S^T I^A S = 0";
     f.fix = "give joint " + j.name + " a real axis, or make it a weld";
     f.pointer = loc.joint(j, "axis_P");
@@ -148,23 +139,11 @@ void explainSingularHinge(const Model& m, const Locator& loc, int ji, const Sett
     f.pointer = loc.body(m.bodies[c], "mass", "/segments/");
     return;
   }
-  // Otherwise look for a descendant revolute on the same line reached through massless
-  // bodies: its articulation removes exactly the inertia this joint would move.
+  // A descendant whose motion coincides with this joint's removes exactly the inertia
+  // this joint would move.
   const auto p_GoBo_G = m.bodyOriginsAtZero();
-  Vec3 pi, ai;
-  jointLineAtZero(m, p_GoBo_G, j, pi, ai);
-  for (std::size_t k = 0; k < m.joints.size(); ++k) {
-    const Joint& jk = m.joints[k];
-    if (static_cast<int>(k) == ji || jk.type != JointType::Revolute || jk.parent == kGround) continue;
-    if (!isAncestor(m, c, jk.parent)) continue;
-    bool masslessPath = true;
-    for (int b = jk.parent; b != j.parent; b = m.joints[m.bodies[b].parent_joint].parent)
-      if (m.bodies[b].mass > s.massless_rel * totalMass) masslessPath = false;
-    Vec3 pk, ak;
-    jointLineAtZero(m, p_GoBo_G, jk, pk, ak);
-    const bool parallel = ai.cross(ak).norm() < 1e-6;
-    const double off = (pk - pi).cross(ai).norm();
-    if (masslessPath && parallel && off < 1e-6) {
+  for (const Joint& jk : m.joints)
+    if (coincidentMotion(m, p_GoBo_G, j, jk, s, totalMass)) {
       f.cause = "joint " + j.name + " is coaxial with joint " + jk.name + " and only massless bodies lie between them (" +
                 m.bodies[c].name + "): both turn the same subtree about the same line, so D of " + j.name +
                 " is zero up to rounding";
@@ -173,7 +152,6 @@ void explainSingularHinge(const Model& m, const Locator& loc, int ji, const Sett
       f.evidence["coaxial_with_" + jk.name] = 1;
       return;
     }
-  }
   f.cause = "the articulated inertia of " + m.bodies[c].name + " about the axis of " + j.name + " is negligible";
   f.fix = "check the masses and inertias of the subtree of " + m.bodies[c].name;
   f.pointer = loc.body(m.bodies[c], "I_Bcm_B");
@@ -190,20 +168,25 @@ void checkHingeAndConditioning(const Model& m, const Locator& loc, const Setting
 
   Eigen::MatrixXd M(m.nv, m.nv);
   aba::massMatrix(am, ad, st, M);
-  r.inertia_scale = m.nv > 0 ? M.diagonal().cwiseAbs().maxCoeff() : 0;
+  // The scale is an inertia (kg m^2): a free base's translational diagonal is a mass.
+  r.inertia_scale = 0;
+  for (const Joint& j : m.joints) {
+    const int rotational = isRevolute(j) ? 1 : j.type == JointType::Free ? 3 : 0;
+    for (int k = 0; k < rotational; ++k) r.inertia_scale = std::max(r.inertia_scale, std::abs(M(j.v_index + k, j.v_index + k)));
+  }
 
-  // D depends on the configuration; probe q = 0 and a fixed set of random poses.
+  // D depends on the configuration; probe q = 0 and fixed random poses.
   std::vector<double> Dmin(m.joints.size(), kInf);
-  std::mt19937_64 rng(s.seed);
+  std::mt19937_64 rng(s.hinge_probe_seed);
   std::uniform_real_distribution<double> angle(-M_PI, M_PI);
-  for (int probe = 0; probe < 17; ++probe) {
+  for (int probe = 0; probe < s.hinge_probes; ++probe) {
     if (probe > 0)
       for (const Joint& j : m.joints)
-        if (j.type == JointType::Revolute) st.q[j.q_index] = angle(rng);
+        if (isRevolute(j)) st.q[j.q_index] = angle(rng);
     aba::forwardDynamics(am, ad, st, none, out);
     for (std::size_t j = 0; j < m.joints.size(); ++j) {
       const double D = out.hinge_inertia.size() ? out.hinge_inertia[j] : std::nan("");
-      if (m.joints[j].type != JointType::Revolute) continue;
+      if (!isRevolute(m.joints[j])) continue;
       if (!std::isfinite(D)) Dmin[j] = std::min(Dmin[j], D == D ? D : -kInf);
       else Dmin[j] = std::min(Dmin[j], std::abs(D));
     }
@@ -213,7 +196,7 @@ void checkHingeAndConditioning(const Model& m, const Locator& loc, const Setting
   auto singularDescendant = [&](std::size_t j) -> int {
     for (std::size_t k = 0; k < m.joints.size(); ++k) {
       const Joint& jk = m.joints[k];
-      if (k == j || jk.type != JointType::Revolute || jk.parent == kGround) continue;
+      if (k == j || !isRevolute(jk) || jk.parent == kGround) continue;
       if (!isAncestor(m, m.joints[j].child, jk.parent)) continue;
       if (std::isfinite(Dmin[k]) && Dmin[k] <= s.hinge_rel * r.inertia_scale) return static_cast<int>(k);
     }
@@ -221,7 +204,7 @@ void checkHingeAndConditioning(const Model& m, const Locator& loc, const Setting
   };
   for (std::size_t j = 0; j < m.joints.size(); ++j) {
     const Joint& jt = m.joints[j];
-    if (jt.type != JointType::Revolute) continue;
+    if (!isRevolute(jt)) continue;
     HingeRow row{jt.name, Dmin[j], M(jt.v_index, jt.v_index), Dmin[j] / r.inertia_scale};
     r.hinge.push_back(row);
     if (std::isfinite(Dmin[j]) && Dmin[j] > s.hinge_rel * r.inertia_scale) continue;
@@ -240,22 +223,35 @@ void checkHingeAndConditioning(const Model& m, const Locator& loc, const Setting
       f.evidence["caused_by_" + root.name] = 1;
     } else {
       explainSingularHinge(m, loc, static_cast<int>(j), s, totalMass, f);
-      f.evidence["root_cause"] = 1;
+      f.evidence["own_fault"] = 1;
     }
     r.findings.push_back(f);
   }
 
   if (m.nv > 0) {
-    Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> es(M, Eigen::EigenvaluesOnly);
+    Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> es(M);
     const double lo = es.eigenvalues().minCoeff(), hi = es.eigenvalues().maxCoeff();
     r.mass_condition = lo > 0 ? hi / lo : kInf;
     if (!(r.mass_condition <= s.cond_max)) {
       Finding f{"ill-conditioned-mass-matrix", Severity::Error, "", "", "", "", loc.input()};
+      // The joints that the (near-)null motion moves: the eigenvector of the smallest
+      // eigenvalue, entries above a tenth of its largest.
+      const Eigen::VectorXd v = es.eigenvectors().col(0);
+      std::string joints;
+      for (int i = 0; i < m.nv; ++i)
+        if (std::abs(v[i]) > 0.1 * v.cwiseAbs().maxCoeff())
+          for (const Joint& j : m.joints)
+            if (i >= j.v_index && i < j.v_index + j.nv() && joints.find(" " + j.name + ",") == std::string::npos)
+              joints += " " + j.name + ",";
+      if (!joints.empty()) joints.pop_back();
       f.message = "the joint-space mass matrix at q = 0 has condition number " + fmt(r.mass_condition) +
-                  " (eigenvalues " + fmt(lo) + " .. " + fmt(hi) + " kg m^2)";
+                  " (eigenvalues " + fmt(lo) + " .. " + fmt(hi) + " kg m^2)" +
+                  (joints.empty() ? "" : "; the motion it cannot resist turns joints" + joints);
       f.cause = "some combination of joint motions moves (almost) no mass";
       f.fix = "see the singular-hinge-inertia and massless-body findings for the joint and body";
       f.evidence = {{"condition", r.mass_condition}, {"lambda_min", lo}, {"lambda_max", hi}};
+      for (int i = 0; i < m.nv; ++i)
+        if (std::abs(v[i]) > 0.1 * v.cwiseAbs().maxCoeff()) f.evidence["null_motion_" + std::to_string(i)] = v[i];
       r.findings.push_back(f);
     }
   }
@@ -263,12 +259,10 @@ void checkHingeAndConditioning(const Model& m, const Locator& loc, const Setting
 
 void checkAxes(const Model& m, const Locator& loc, const Settings& s, double totalMass, LintResult& r) {
   const auto p_GoBo_G = m.bodyOriginsAtZero();
-  for (std::size_t i = 0; i < m.joints.size(); ++i) {
-    const Joint& j = m.joints[i];
-    if (j.type != JointType::Revolute) continue;
-    if (j.degenerate_axis || j.axis_P.norm() < 0.5) {
-      Finding f{"zero-axis", Severity::Error, j.name, m.bodies[j.child].name, "", loc.joint(j, "axis_P"),
-                loc.input()};
+  for (const Joint& j : m.joints) {
+    if (!isRevolute(j)) continue;
+    if (j.degenerate_axis || j.axis_P.norm() < s.zero_axis) {
+      Finding f{"zero-axis", Severity::Error, j.name, m.bodies[j.child].name, "", loc.joint(j, "axis_P"), loc.input()};
       f.message = "joint " + j.name + " has an axis of length " + fmt(j.axis_P.norm());
       f.cause = "a revolute joint without a direction: it moves nothing and its hinge inertia is zero";
       f.fix = "give the joint an axis, or make it a weld";
@@ -278,8 +272,7 @@ void checkAxes(const Model& m, const Locator& loc, const Settings& s, double tot
     if (j.estimates.size() >= 2) {
       const double deg = j.estimate_angle * 180.0 / M_PI;
       if (deg > s.axis_disagree_deg) {
-        Finding f{"axis-estimates-disagree", Severity::Error, j.name, "", "", loc.joint(j, "axis_P"),
-                  loc.input()};
+        Finding f{"axis-estimates-disagree", Severity::Error, j.name, "", "", loc.joint(j, "axis_P"), loc.input()};
         f.message = "the " + std::to_string(j.estimates.size()) + " estimates averaged into the axis of " + j.name +
                     " are " + fmt(deg) + " deg apart (allowed " + fmt(s.axis_disagree_deg) + " deg)";
         f.cause = "one estimate is in another frame, has a sign or component slip, or describes another axis";
@@ -288,30 +281,19 @@ void checkAxes(const Model& m, const Locator& loc, const Settings& s, double tot
         r.findings.push_back(f);
       }
     }
-    // Joints whose motions coincide: an ancestor revolute on the same line reached
-    // through massless bodies only.
-    if (j.parent == kGround) continue;
-    Vec3 pj, aj;
-    jointLineAtZero(m, p_GoBo_G, j, pj, aj);
-    for (std::size_t k = 0; k < m.joints.size(); ++k) {
-      const Joint& a = m.joints[k];
-      if (k == i || a.type != JointType::Revolute || !isAncestor(m, a.child, j.parent)) continue;
-      bool massless = true;
-      for (int b = j.parent; b != a.parent; b = m.joints[m.bodies[b].parent_joint].parent)
-        if (m.bodies[b].mass > s.massless_rel * totalMass) massless = false;
-      if (!massless) continue;
-      Vec3 pa, aa;
+    for (const Joint& a : m.joints) {
+      if (!coincidentMotion(m, p_GoBo_G, a, j, s, totalMass)) continue;
+      Vec3 pa, aa, pj, aj;
       jointLineAtZero(m, p_GoBo_G, a, pa, aa);
-      if (aa.norm() < 0.5 || aj.norm() < 0.5) continue;
-      if (aa.cross(aj).norm() < 1e-6 && (pj - pa).cross(aa).norm() < 1e-6) {
-        Finding f{"coaxial-joints", Severity::Error, a.name, m.bodies[a.child].name, "", loc.joint(a, "axis_P"),
-                  loc.input()};
-        f.message = "joints " + a.name + " and " + j.name + " turn about the same line and only massless bodies lie between them: their motions coincide";
-        f.cause = "a massless connector segment jointed about the same axis as the next joint";
-        f.fix = "weld " + m.bodies[a.child].name + " to its parent, or give joint " + a.name + " its own axis";
-        f.evidence = {{"angle_between_axes", std::asin(std::min(1.0, aa.cross(aj).norm()))}, {"line_offset", (pj - pa).cross(aa).norm()}};
-        r.findings.push_back(f);
-      }
+      jointLineAtZero(m, p_GoBo_G, j, pj, aj);
+      Finding f{"coaxial-joints", Severity::Error, a.name, m.bodies[a.child].name, "", loc.joint(a, "axis_P"), loc.input()};
+      f.message = "joints " + a.name + " and " + j.name +
+                  " turn about the same line and everything joint " + a.name + " moves, joint " + j.name +
+                  " moves too: their motions coincide";
+      f.cause = "a massless connector segment jointed about the same axis as the next joint";
+      f.fix = "weld " + m.bodies[a.child].name + " to its parent, or give joint " + a.name + " its own axis";
+      f.evidence = {{"angle_between_axes", angleBetween(aa, aj)}, {"line_offset", distanceToLine(pj, pa, aa)}};
+      r.findings.push_back(f);
     }
   }
 }
@@ -343,8 +325,7 @@ void checkSizesAndSites(const Model& m, const Locator& loc, const Settings& s, L
   for (const Joint& j : m.joints) {
     if (j.parent == kGround) continue;
     if (j.p_PoJo_P.norm() > s.max_size) {
-      Finding f{"unit-slip", Severity::Error, j.name, m.bodies[j.child].name, "", loc.joint(j, "p_PoJo_P"),
-                loc.input()};
+      Finding f{"unit-slip", Severity::Error, j.name, m.bodies[j.child].name, "", loc.joint(j, "p_PoJo_P"), loc.input()};
       f.message = "joint " + j.name + " lies " + fmt(j.p_PoJo_P.norm()) + " m from the origin of " + m.bodies[j.parent].name;
       f.cause = "a joint position entered in a smaller unit than declared";
       f.fix = "check the declared length unit of the joint positions";
@@ -352,11 +333,11 @@ void checkSizesAndSites(const Model& m, const Locator& loc, const Settings& s, L
       r.findings.push_back(f);
     }
   }
+  const auto p_GoBo_G = m.bodyOriginsAtZero();
   for (const ContactSite& site : m.sites) {
     const double d = distanceToBodyGeometry(m.bodies[site.body], site.p_BoS_B);
     if (d <= s.site_distance) continue;
     // Name the body the site is closest to: usually the one it was meant for.
-    const auto p_GoBo_G = m.bodyOriginsAtZero();
     const Vec3 p_GoS_G = p_GoBo_G[site.body] + site.p_BoS_B;
     int best = site.body;
     double bestD = d;
@@ -368,9 +349,9 @@ void checkSizesAndSites(const Model& m, const Locator& loc, const Settings& s, L
         best = static_cast<int>(b);
       }
     }
+    // Both files list the sites in the same order and name a site's body in its entry.
     Finding f{"site-far-from-body", Severity::Error, "", m.bodies[site.body].name, "site " + site.name,
               "/sites/" + std::to_string(&site - &m.sites[0]) + "/body", loc.input()};
-    // Both files list the sites in the same order and name a site's body in its entry.
     f.message = "contact site " + site.name + " is " + fmt(d) + " m from the geometry of its body " +
                 m.bodies[site.body].name + (best != site.body ? "; it lies " + fmt(bestD) + " m from " + m.bodies[best].name : "");
     f.cause = best != site.body ? "the site is attached to the wrong body" : "the site point is misplaced or in the wrong unit";
@@ -382,17 +363,23 @@ void checkSizesAndSites(const Model& m, const Locator& loc, const Settings& s, L
 
 }  // namespace
 
-std::string firstPointer(const std::map<std::string, std::vector<std::string>>& derived, const std::string& key) {
-  auto it = derived.find(key);
-  if (it == derived.end() || it->second.empty()) return "";
-  return it->second.front();
+std::string Locator::body(const Body& b, const std::string& field, const std::string& prefer) const {
+  if (modelInput) return "/bodies/" + std::to_string(&b - &m.bodies[0]) + "/" + field;
+  return pick(b.derived_from, field, prefer);
+}
+std::string Locator::joint(const Joint& j, const std::string& field, const std::string& prefer) const {
+  if (modelInput) return "/joints/" + std::to_string(&j - &m.joints[0]) + "/" + field;
+  return pick(j.derived_from, field, prefer);
+}
+std::string Locator::site(const ContactSite& c, const std::string& field, const std::string& prefer) const {
+  if (modelInput) return "/sites/" + std::to_string(&c - &m.sites[0]) + "/" + field;
+  return pick(c.derived_from, field, prefer);
 }
 
-std::vector<int> childrenOf(const Model& m, int body) {
-  std::vector<int> c;
-  for (const Joint& j : m.joints)
-    if (j.parent == body) c.push_back(j.child);
-  return c;
+bool isAncestor(const Model& m, int ancestor, int body) {
+  for (int b = body; b != kGround; b = m.joints[m.bodies[b].parent_joint].parent)
+    if (b == ancestor) return true;
+  return false;
 }
 
 double subtreeMass(const Model& m, int body) {
@@ -424,28 +411,36 @@ LintResult lintModel(const Model& m, const Settings& s, bool modelInput) {
   checkHingeAndConditioning(m, loc, s, r.total_mass, r);
   checkAxes(m, loc, s, r.total_mass, r);
   checkSizesAndSites(m, loc, s, r);
+  checkPlausibility(m, loc, s, r.hinge, r.findings);
   sortFindings(r.findings);
   return r;
 }
 
-std::vector<Finding> lintLoads(const loads::StanceLoads& l, const Model& m, const Settings& s) {
+std::vector<Finding> lintLoads(const loads::StanceLoads& l, const Model& m) {
   std::vector<Finding> out;
   for (const loads::CurveJump& jmp : l.jumps()) {
     const bool isJoint = m.jointIndex(jmp.owner) >= 0;
-    Finding f{"curve-jump", jmp.derivative_only ? Severity::Warning : Severity::Error, isJoint ? jmp.owner : "", "",
-              jmp.quantity + " curve of " + jmp.owner, jmp.curve_pointer, "loads"};
+    // A jump at 0 % or 100 % lies outside every sample of the stance: it is never seen
+    // by any engine, so it is noted, not counted as a fault.
+    const Severity sev = jmp.at_stance_boundary ? Severity::Info
+                         : jmp.derivative_only ? Severity::Warning
+                                               : Severity::Error;
+    Finding f{"curve-jump", sev, isJoint ? jmp.owner : "", "", jmp.quantity + " curve of " + jmp.owner, jmp.curve_pointer,
+              "loads"};
     f.message = "the " + jmp.quantity + " curve of " + jmp.owner + (jmp.derivative_only ? " has a kink" : " jumps") +
                 " at " + fmt(jmp.percent) + " % of stance by " + fmt(jmp.size) + " " + jmp.unit +
-                " (its outside-support policy meets a support edge that does not match it)";
-    f.cause = jmp.derivative_only ? "the curve reaches its support edge with a non-zero slope"
-                                  : "the curve's support ends at a non-zero value and the policy returns 0 outside it; "
-                                    "the derivatives there are Dirac-like and q'' spikes (the thesis's jump at 93 %)";
-    f.fix = "extend the curve's support to cover 0-100 % or use the \"hold\" policy";
+                (jmp.at_stance_boundary ? " (at the stance boundary, outside every sample)"
+                                        : " (its outside-support policy meets a support edge that does not match it)");
+    f.cause = jmp.at_stance_boundary ? "the curve's outside value differs from its end value; nothing inside stance crosses it"
+              : jmp.derivative_only  ? "the curve reaches its support edge with a non-zero slope"
+                                     : "the curve's support ends at a non-zero value and the policy returns 0 outside it; "
+                                       "the derivatives there are Dirac-like and q'' spikes (the thesis's jump at 93 %)";
+    f.fix = jmp.at_stance_boundary ? "none needed; the \"hold\" policy would silence it"
+                                   : "extend the curve's support to cover 0-100 % or use the \"hold\" policy";
     f.evidence = {{"percent", jmp.percent}, {"size", jmp.size}};
     out.push_back(f);
   }
   sortFindings(out);
-  (void)s;
   return out;
 }
 

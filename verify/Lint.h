@@ -2,7 +2,9 @@
 // Static model checks (`footmbs lint`, and the first stage of `footmbs verify`): what
 // can be said about a model before any load is applied. Each check is relative to the
 // model's own scales, because an absolute threshold (MuJoCo's 1e-15, Drake's Cholesky of
-// D) lets the D ~ 1e-17 kg m^2 of a coaxial massless helper pass.
+// D) lets the D ~ 1e-17 kg m^2 of a coaxial massless helper pass. The physical
+// plausibility checks (densities, the foot's mass, joint points on their axes, ...)
+// are in verify/Plausibility.h; lintModel runs them too.
 #include <vector>
 
 #include "generator/model/Model.h"
@@ -26,7 +28,7 @@ struct HingeRow {
 struct LintResult {
   std::vector<Finding> findings;
   std::vector<HingeRow> hinge;
-  double inertia_scale = 0;     // max_i M_ii at q = 0, kg m^2
+  double inertia_scale = 0;     // max M_ii at q = 0 over the rotational coordinates, kg m^2
   double mass_condition = 0;    // condition number of M at q = 0 (Inf if singular)
   double total_mass = 0;
 };
@@ -34,13 +36,22 @@ struct LintResult {
 // modelInput: the model was read from a compiled model file, so findings point into
 // that file; otherwise they point into the anatomy through the model's provenance.
 LintResult lintModel(const Model& model, const Settings& settings, bool modelInput = false);
-std::vector<Finding> lintLoads(const loads::StanceLoads& loads, const Model& model, const Settings& settings);
+std::vector<Finding> lintLoads(const loads::StanceLoads& loads, const Model& model);
 
-// Geometry helpers shared with fault isolation.
+// Geometry helpers shared with the plausibility checks and fault isolation.
 double distanceToBodyGeometry(const Body& body, const Vec3& p_BoX_B);
-std::vector<int> childrenOf(const Model& model, int body);       // direct children
 double subtreeMass(const Model& model, int body);
-// The input pointer for a derived quantity of a body/joint/site, or "" if untracked.
-std::string firstPointer(const std::map<std::string, std::vector<std::string>>& derived, const std::string& key);
+bool isAncestor(const Model& model, int ancestor, int body);
+
+// Where a finding points: into the anatomy file (through the model's provenance) when
+// the model was compiled from one, else into the compiled model file itself.
+struct Locator {
+  const Model& m;
+  bool modelInput;
+  const char* input() const { return modelInput ? "model" : "anatomy"; }
+  std::string body(const Body& b, const std::string& field, const std::string& prefer = "") const;
+  std::string joint(const Joint& j, const std::string& field, const std::string& prefer = "") const;
+  std::string site(const ContactSite& c, const std::string& field, const std::string& prefer = "") const;
+};
 
 }  // namespace footmbs::verify

@@ -2,6 +2,8 @@
 
 #include <Eigen/Geometry>
 
+#include "verify/TermScale.h"
+
 namespace footmbs::verify {
 
 void randomStateAndLoading(const Model& m, std::mt19937_64& rng, State& s, Loading& l) {
@@ -33,6 +35,35 @@ void randomStateAndLoading(const Model& m, std::mt19937_64& rng, State& s, Loadi
     Vec3 dir(unit(rng), unit(rng), unit(rng));
     f.f_G = 1000.0 * std::abs(unit(rng)) * dir / std::max(dir.norm(), 1e-3) * std::min(1.0, dir.norm());
     l.station_forces.push_back(f);
+  }
+}
+
+}  // namespace footmbs::verify
+
+namespace footmbs::verify {
+
+void runRandomStates(EngineSet& es, const Settings& st, RandomRun& rr) {
+  const Model& m = es.model();
+  DynamicsResult out[kEngines];
+  for (auto& o : out) o = aba::makeResult(es.abaModel());
+  std::mt19937_64 rng(st.seed);
+  for (int k = 0; k < st.random_states; ++k) {
+    State s;
+    Loading l;
+    randomStateAndLoading(m, rng, s, l);
+    es.run(s, l, out);
+    rr.agreement.add(out, k, accelerationScale(es, s, l, out[kAba].qddot));
+    const double Vs = potentialScale(m, s, l.joint_springs);
+    for (int e : {kCrba, kSimbody}) {
+      if (e == kSimbody && !es.hasSimbody()) continue;
+      const double dT = relativeDifference(out[e].kinetic_energy, out[kAba].kinetic_energy,
+                                           std::max(out[e].kinetic_energy, out[kAba].kinetic_energy));
+      const double dV = relativeDifference(out[e].potential_energy, out[kAba].potential_energy, Vs);
+      double& T = e == kSimbody ? rr.eT : rr.eT_crba;
+      double& V = e == kSimbody ? rr.eV : rr.eV_crba;
+      T = std::max(T, dT);
+      V = std::max(V, dV);
+    }
   }
 }
 

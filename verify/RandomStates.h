@@ -3,6 +3,9 @@
 #include <random>
 
 #include "targets/common/Loading.h"
+#include "verify/Comparison.h"
+#include "verify/EngineSet.h"
+#include "verify/Settings.h"
 
 namespace footmbs::verify {
 
@@ -10,5 +13,17 @@ namespace footmbs::verify {
 // three station forces of up to 1000 N at points within 5 cm of a body's centre of mass,
 // the model's gravity.
 void randomStateAndLoading(const Model& m, std::mt19937_64& rng, State& s, Loading& l);
+
+struct RandomRun {
+  explicit RandomRun(const Model& m, bool haveSimbody) : agreement(m, haveSimbody) {}
+  Agreement agreement;
+  double eT = 0, eV = 0;   // T, V: Simbody vs ABA, relative to their terms
+  double eT_crba = 0, eV_crba = 0;
+};
+
+// settings.random_states states from one generator seeded with settings.seed, each sent
+// to every engine of `es`; differences are judged against the state's term scale
+// (verify/TermScale.h).
+void runRandomStates(EngineSet& es, const Settings& settings, RandomRun& out);
 
 }  // namespace footmbs::verify

@@ -4,6 +4,7 @@
 #include <limits>
 
 #include "loads/src/StanceLoads.h"
+#include "generator/model/Poses.h"
 
 namespace footmbs::verify {
 
@@ -31,29 +32,6 @@ const char* describe(LoadCase c) {
   return "?";
 }
 
-std::vector<Vec3> sitePositions(const Model& m, const Eigen::VectorXd& q) {
-  std::vector<Mat3> R_GB(m.bodies.size());
-  std::vector<Vec3> p_GoBo_G(m.bodies.size());
-  for (std::size_t b = 0; b < m.bodies.size(); ++b) {
-    const Joint& j = m.joints[m.bodies[b].parent_joint];
-    const Mat3 R_GP = j.parent == kGround ? Mat3::Identity() : R_GB[j.parent];
-    const Vec3 p_GoPo_G = j.parent == kGround ? Vec3::Zero() : p_GoBo_G[j.parent];
-    Mat3 R_PB = Mat3::Identity();
-    Vec3 p_JoBo_P = Vec3::Zero();
-    if (j.type == JointType::Revolute && j.axis_P.norm() > 0)
-      R_PB = Eigen::AngleAxisd(q[j.q_index], j.axis_P.normalized()).toRotationMatrix();
-    if (j.type == JointType::Free) {
-      R_PB = Eigen::Quaterniond(q[j.q_index], q[j.q_index + 1], q[j.q_index + 2], q[j.q_index + 3]).normalized().toRotationMatrix();
-      p_JoBo_P = q.segment<3>(j.q_index + 4);
-    }
-    R_GB[b] = R_GP * R_PB;
-    p_GoBo_G[b] = p_GoPo_G + R_GP * (j.p_PoJo_P + p_JoBo_P);
-  }
-  std::vector<Vec3> out;
-  for (const ContactSite& s : m.sites) out.push_back(p_GoBo_G[s.body] + R_GB[s.body] * s.p_BoS_B);
-  return out;
-}
-
 namespace {
 double lookup(const std::map<std::string, double>& m, const std::string& k) {
   auto it = m.find(k);
@@ -68,7 +46,7 @@ Eigen::VectorXd targetQddot(const Model& m, const loads::Sample& s) {
   return t;
 }
 
-void buildCase(const Model& m, const loads::Sample& s, LoadCase c, State& state, Loading& l) {
+void buildCase(const Model& m, const loads::Sample& s, LoadCase c, State& state, Loading& l, const Eigen::VectorXd* tau) {
   state = State::zero(m);
   const bool moving = c == LoadCase::Velocity || c == LoadCase::All;
   for (const Joint& j : m.joints) {
@@ -80,15 +58,20 @@ void buildCase(const Model& m, const loads::Sample& s, LoadCase c, State& state,
   l.gravity_G = (c == LoadCase::Gravity || c == LoadCase::All) ? m.gravity_G : Vec3::Zero();
   l.joint_springs = c == LoadCase::All;
   l.tau = Eigen::VectorXd::Zero(m.nv);
-  if (c == LoadCase::Torques || c == LoadCase::All)
-    for (const Joint& j : m.joints)
-      if (j.type == JointType::Revolute) l.tau[j.v_index] = lookup(s.tau, j.name);
+  if (c == LoadCase::Torques || c == LoadCase::All) {
+    if (tau) l.tau = *tau;
+    else
+      for (const Joint& j : m.joints)
+        if (j.type == JointType::Revolute) l.tau[j.v_index] = lookup(s.tau, j.name);
+  }
   if (c == LoadCase::Grf || c == LoadCase::All) {
     for (const ContactSite& site : m.sites) {
       const double F = lookup(s.grf, site.name);
-      if (F == 0) continue;
+      const auto shear = s.shear.find(site.name);
+      const Eigen::Vector2d xy = shear == s.shear.end() ? Eigen::Vector2d::Zero() : shear->second;
+      if (F == 0 && xy.isZero()) continue;
       // The ground pushes the foot up, and z points down.
-      l.station_forces.push_back({site.body, site.p_BoS_B, Vec3(0, 0, -F)});
+      l.station_forces.push_back({site.body, site.p_BoS_B, Vec3(xy.x(), xy.y(), -F)});
     }
     l.base_force_G = s.base_force_G;
     l.base_moment_G = s.base_moment_G;

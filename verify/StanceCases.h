@@ -21,11 +21,11 @@ const char* describe(LoadCase c);
 
 // Builds state and loading of one case at one sample. Joints without a curve stay at 0.
 // The single-load cases are taken at rest (q' = 0) so that each shows the acceleration
-// its load alone produces; the velocity case and `all` use q' from the curves.
-void buildCase(const Model& m, const loads::Sample& s, LoadCase c, State& state, Loading& loading);
-
-// Contact-site positions in G at q, from the model alone (no engine).
-std::vector<Vec3> sitePositions(const Model& m, const Eigen::VectorXd& q);
+// its load alone produces; the velocity case and `all` use q' from the curves. The
+// torques of the `torques` and `all` cases are `tau` when given (the torques derived by
+// inverse dynamics), else the sample's.
+void buildCase(const Model& m, const loads::Sample& s, LoadCase c, State& state, Loading& loading,
+               const Eigen::VectorXd* tau = nullptr);
 
 // The spline targets at a sample, as coordinate vectors.
 Eigen::VectorXd targetQddot(const Model& m, const loads::Sample& s);

@@ -139,6 +139,8 @@ private:
     Model m;
     m.name = d_.name;
     m.gravity_G = d_.gravity_G;
+    m.subject_mass = d_.subject_mass;
+    m.subject_mass_from = d_.subject_mass_from;
     // Parents before children: depth-first from ground, children in joint-list order.
     std::vector<int> order;   // indices into bodies_
     std::vector<int> jointOf(bodies_.size(), -1);
@@ -175,6 +177,9 @@ private:
       for (const DerivedPart& dp : pb.parts) {
         Part p = dp.part;
         p.p_BoPcm_B = dp.part.p_BoPcm_B - o_G;   // B is parallel to G at q = 0
+        p.points_distance = dp.point_length;
+        if (!dp.mass_from.empty()) p.derived_from["mass"] = dp.mass_from;
+        if (!dp.geometry_from.empty()) p.derived_from["geometry"] = dp.geometry_from;
         body.parts.push_back(p);
         pieces.push_back({p.mass, p.p_BoPcm_B, rotateInertia(p.R_BP, p.I_Pcm_P)});
         merge(massFrom, dp.mass_from);
@@ -213,6 +218,11 @@ private:
         jt.axis_P = pj.j.axis_G;
         jt.degenerate_axis = pj.degenerate;
         if (!pj.j.axis_from.empty()) jt.derived_from["axis_P"] = pj.j.axis_from;
+        if (pj.j.has_segment) {
+          jt.has_axis_line = true;
+          jt.p_PoLine_P = 0.5 * (pj.j.segment_from + pj.j.segment_to) - originOf.at(pj.j.parent);
+        }
+        jt.opensim_coordinate = pj.j.opensim_coordinate;
         jt.stiffness = pj.j.stiffness;
         jt.damping = pj.j.damping;
         jt.q_rest = pj.j.q_rest;

@@ -1,5 +1,7 @@
 #include "generator/derive/Axes.h"
 
+#include "generator/model/Geometry.h"
+
 #include <Eigen/Eigenvalues>
 #include <Eigen/Geometry>
 #include <cmath>
@@ -38,8 +40,7 @@ AxisAverage averageAxes(const std::vector<Vec3>& estimates, const Vec3& positive
   for (std::size_t i = 0; i < r.aligned.size(); ++i) {
     sum += r.aligned[i];
     for (std::size_t k = i + 1; k < r.aligned.size(); ++k) {
-      // atan2 of |cross| and dot keeps small angles accurate, unlike acos.
-      const double ang = std::atan2(r.aligned[i].cross(r.aligned[k]).norm(), r.aligned[i].dot(r.aligned[k]));
+      const double ang = angleBetween(r.aligned[i], r.aligned[k]);
       if (ang > r.max_angle) {
         r.max_angle = ang;
         r.worst_a = static_cast<int>(i);

@@ -263,6 +263,7 @@ public:
     d.body = s.body.name;
     ContactSite& c = d.site;
     c.name = s.name;
+    c.region = s.region;
     const TracedPoint p = point(s.point);
     c.p_BoS_B = p.p_G;
     c.derived_from["p_BoS_B"] = p.from;
@@ -312,6 +313,10 @@ public:
     out_.name = a_.name;
     out_.gravity_G = Vec3(0, 0, si(a_.gravity));
     out_.gravity_from = one(a_.gravity.ptr);
+    if (a_.body_mass) {
+      out_.subject_mass = si(*a_.body_mass);
+      out_.subject_mass_from = one(a_.body_mass->ptr);
+    }
     for (const NamedPoint& np : a_.points) named_[np.name] = point(np.at);
     for (const SegmentSpec& s : a_.segments) {
       DerivedSegment ds;
@@ -325,6 +330,7 @@ public:
       dj.type = js.type == "weld" ? JointType::Weld : JointType::Revolute;
       dj.parent = js.parent.name;
       dj.child = js.child.name;
+      dj.opensim_coordinate = js.opensim_coordinate;
       if (dj.type == JointType::Revolute) axis(js, dj);
       location(js, dj);
       if (js.stiffness) { dj.stiffness = si(*js.stiffness); dj.extra_from["stiffness"] = one(js.stiffness->ptr); }

@@ -44,6 +44,7 @@ struct DerivedJoint {
   Vec3 segment_from = Vec3::Zero(), segment_to = Vec3::Zero();
   double stiffness = 0, damping = 0, q_rest = 0;
   std::map<std::string, Provenance> extra_from;   // stiffness, damping, q_rest
+  std::string opensim_coordinate;
 };
 
 struct DerivedSite {
@@ -63,6 +64,8 @@ struct DerivedAnatomy {
   std::string name;
   Vec3 gravity_G = Vec3::Zero();
   Provenance gravity_from;
+  double subject_mass = 0;   // kg, 0 when the anatomy gives none
+  Provenance subject_mass_from;
   std::string base_name, base_joint;
   JointType base_type = JointType::Weld;
   TracedPoint base_at;

@@ -47,6 +47,11 @@ struct Part {
                                   // cylinder: x along its axis)
   Vec3 size = Vec3::Zero();       // cuboid: length, width, height; cylinder: length, r_outer, r_inner
   Mat3 I_Pcm_P = Mat3::Zero();    // part's own inertia about its centre, in its own axes
+  // Cylinder only: the distance between the two points that give its axis, m (0 when
+  // unknown). It stands beside the declared length so that a review can compare them.
+  double points_distance = 0;
+  // Provenance of the part's own "mass" and "geometry" (JSON pointers into the anatomy).
+  std::map<std::string, std::vector<std::string>> derived_from;
 };
 
 struct Body {
@@ -81,6 +86,14 @@ struct Joint {
   double q_rest = 0;              // rad
   std::vector<AxisEstimate> estimates;   // empty for single axes
   double estimate_angle = 0;      // rad, largest angle between estimates
+  // A point of the measured axis line (the averaged segment's centre), in P, when the
+  // axis was given as a line with end points; a joint point far from that line was not
+  // placed on the axis it turns about.
+  bool has_axis_line = false;
+  Vec3 p_PoLine_P = Vec3::Zero();
+  // The OpenSim coordinate this joint's angle corresponds to, without the side suffix
+  // (e.g. "ankle_angle" for ankle_angle_r), with the same sign; empty if none.
+  std::string opensim_coordinate;
   std::map<std::string, std::vector<std::string>> derived_from;
 
   // Filled by Model::finalize(): offsets into q (positions) and v (speeds).
@@ -98,6 +111,10 @@ struct ContactSite {
   double thickness = 0;          // unloaded tissue thickness, m
   double area = 0;               // m^2
   double peak_grf = 0;           // N, Table 4.5.1
+  // Where under the foot the site lies ("heel", "metatarsal_heads", "toes"; empty if not
+  // declared): what an importer of measured ground reactions maps the centre of pressure
+  // onto.
+  std::string region;
   double j = 0, k = 1, l = 0, m = 1, n = 1;
   std::map<std::string, std::vector<std::string>> derived_from;
 };
@@ -107,6 +124,8 @@ struct Model {
   std::string anatomy_file;      // as given to the compiler
   std::string anatomy_hash;      // FNV-1a of the anatomy bytes
   Vec3 gravity_G = Vec3(0, 0, 9.81);
+  double subject_mass = 0;       // kg, the whole body's mass when the anatomy gives it, else 0
+  std::vector<std::string> subject_mass_from;   // its JSON pointers in the anatomy
   std::vector<Body> bodies;      // parents before children
   std::vector<Joint> joints;     // joints[b's parent_joint].child == b
   std::vector<ContactSite> sites;

@@ -68,6 +68,8 @@ Json modelToJson(const Model& model) {
       "p_PoJo_P and axis_P are in the parent body's frame; p_BoBcm_B, I_Bcm_B, p_BoS_B in the body's own frame.";
   doc["anatomy"] = {{"file", model.anatomy_file}, {"fnv1a64", model.anatomy_hash}};
   doc["gravity_G"] = vec(model.gravity_G);
+  if (model.subject_mass > 0)
+    doc["subject"] = {{"body_mass", model.subject_mass}, {"derived_from", model.subject_mass_from}};
 
   Json bodies = Json::array();
   for (const Body& b : model.bodies) {
@@ -79,8 +81,11 @@ Json modelToJson(const Model& model) {
     jb["I_Bcm_B"] = mat(b.I_Bcm_B);
     Json parts = Json::array();
     for (const Part& p : b.parts) {
-      parts.push_back({{"name", p.name}, {"kind", p.kind}, {"mass", p.mass}, {"p_BoPcm_B", vec(p.p_BoPcm_B)},
-                       {"R_BP", mat(p.R_BP)}, {"size", vec(p.size)}, {"I_Pcm_P", mat(p.I_Pcm_P)}});
+      Json jp = {{"name", p.name}, {"kind", p.kind}, {"mass", p.mass}, {"p_BoPcm_B", vec(p.p_BoPcm_B)},
+                 {"R_BP", mat(p.R_BP)}, {"size", vec(p.size)}, {"I_Pcm_P", mat(p.I_Pcm_P)}};
+      if (p.points_distance > 0) jp["points_distance"] = p.points_distance;
+      if (!p.derived_from.empty()) jp["derived_from"] = provenance(p.derived_from);
+      parts.push_back(jp);
     }
     jb["parts"] = parts;
     jb["derived_from"] = provenance(b.derived_from);
@@ -102,6 +107,8 @@ Json modelToJson(const Model& model) {
       jj["stiffness"] = j.stiffness;
       jj["damping"] = j.damping;
       jj["q_rest"] = j.q_rest;
+      if (j.has_axis_line) jj["p_PoLine_P"] = vec(j.p_PoLine_P);
+      if (!j.opensim_coordinate.empty()) jj["opensim_coordinate"] = j.opensim_coordinate;
     }
     if (!j.estimates.empty()) {
       Json est = Json::array();
@@ -116,14 +123,16 @@ Json modelToJson(const Model& model) {
 
   Json sites = Json::array();
   for (const ContactSite& s : model.sites) {
-    sites.push_back({{"name", s.name},
-                     {"body", model.bodies[s.body].name},
-                     {"p_BoS_B", vec(s.p_BoS_B)},
-                     {"thickness", s.thickness},
-                     {"area", s.area},
-                     {"peak_grf", s.peak_grf},
-                     {"tissue", {{"j", s.j}, {"k", s.k}, {"l", s.l}, {"m", s.m}, {"n", s.n}}},
-                     {"derived_from", provenance(s.derived_from)}});
+    Json js = {{"name", s.name},
+               {"body", model.bodies[s.body].name},
+               {"p_BoS_B", vec(s.p_BoS_B)},
+               {"thickness", s.thickness},
+               {"area", s.area},
+               {"peak_grf", s.peak_grf},
+               {"tissue", {{"j", s.j}, {"k", s.k}, {"l", s.l}, {"m", s.m}, {"n", s.n}}},
+               {"derived_from", provenance(s.derived_from)}};
+    if (!s.region.empty()) js["region"] = s.region;
+    sites.push_back(js);
   }
   doc["sites"] = sites;
   return doc;
@@ -148,6 +157,16 @@ Model modelFromJson(const std::string& file, const Json& doc) {
       }
   }
   m.gravity_G = readVec(root.at("gravity_G"));
+  if (root.has("subject")) {
+    const JsonCursor s = root.at("subject");
+    s.onlyKeys({"body_mass", "derived_from"});
+    m.subject_mass = s.at("body_mass").positive();
+    if (s.has("derived_from")) {
+      const JsonCursor d = s.at("derived_from");
+      d.array();
+      for (std::size_t i = 0; i < d.size(); ++i) m.subject_mass_from.push_back(d.at(i).string());
+    }
+  }
 
   const JsonCursor bodies = root.at("bodies");
   bodies.array();
@@ -182,6 +201,8 @@ Model modelFromJson(const std::string& file, const Json& doc) {
         p.R_BP = readMat(jp.at("R_BP"));
         p.size = readVec(jp.at("size"));
         p.I_Pcm_P = readMat(jp.at("I_Pcm_P"));
+        if (jp.has("points_distance")) p.points_distance = jp.at("points_distance").positive();
+        p.derived_from = readProvenance(jp);
         b.parts.push_back(p);
       }
     }
@@ -221,6 +242,11 @@ Model modelFromJson(const std::string& file, const Json& doc) {
       j.stiffness = optNumber(jj, "stiffness", 0);
       j.damping = optNumber(jj, "damping", 0);
       j.q_rest = optNumber(jj, "q_rest", 0);
+      if (jj.has("p_PoLine_P")) {
+        j.has_axis_line = true;
+        j.p_PoLine_P = readVec(jj.at("p_PoLine_P"));
+      }
+      if (jj.has("opensim_coordinate")) j.opensim_coordinate = jj.at("opensim_coordinate").string();
     }
     if (jj.has("estimates")) {
       const JsonCursor est = jj.at("estimates");
@@ -250,6 +276,11 @@ Model modelFromJson(const std::string& file, const Json& doc) {
     s.body = m.bodyIndex(js.at("body").string());
     if (s.body < 0) js.at("body").fail("no body of that name");
     s.p_BoS_B = readVec(js.at("p_BoS_B"));
+    if (js.has("region")) {
+      s.region = js.at("region").string();
+      if (s.region != "heel" && s.region != "metatarsal_heads" && s.region != "toes")
+        js.at("region").fail("expected \"heel\", \"metatarsal_heads\" or \"toes\"");
+    }
     s.thickness = js.at("thickness").positive();
     s.area = js.at("area").positive();
     s.peak_grf = js.at("peak_grf").nonNegative();

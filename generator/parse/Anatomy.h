@@ -148,6 +148,7 @@ struct JointSpec {
   LocationSpec location;
   std::string positive;          // words: what a positive angle means
   std::optional<Quantity> stiffness, damping, q_rest;
+  std::string opensim_coordinate;   // e.g. "ankle_angle": the OpenSim coordinate, no side suffix
 };
 
 struct TissueSpec {
@@ -169,6 +170,7 @@ struct SiteSpec {
   PointRef point;
   Quantity peak_grf, thickness, area;
   TissueSpec tissue;
+  std::string region;            // heel | metatarsal_heads | toes, or empty
 };
 
 struct BaseSpec {
@@ -220,6 +222,7 @@ struct Anatomy {
   std::string name;
   Quantity gravity;
   std::string gravity_direction;   // "+z": along G's z (down)
+  std::optional<Quantity> body_mass;   // /subject/body_mass: the whole subject's mass
   RayFrames rays;
   std::vector<NamedPoint> points;
   std::vector<MassBlock> blocks;

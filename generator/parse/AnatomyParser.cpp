@@ -1,5 +1,7 @@
 #include "generator/parse/AnatomyParser.h"
 
+#include <cctype>
+
 #include "generator/common/InputError.h"
 
 namespace footmbs {
@@ -27,6 +29,16 @@ public:
   }
 
   NameRef name(const JsonCursor& c) { return {c.string(), c.pointer()}; }
+
+  // The importer appends "_r" or "_l" and looks the column up by name, so a name with
+  // a space or a side suffix of its own would never match.
+  static void checkCoordinateName(const JsonCursor& c, const std::string& n) {
+    bool ok = !n.empty();
+    for (char ch : n) ok = ok && (std::isalnum(static_cast<unsigned char>(ch)) || ch == '_');
+    if (!ok) c.fail("an OpenSim coordinate name has only letters, digits and '_'");
+    if (n.size() >= 2 && (n.compare(n.size() - 2, 2, "_r") == 0 || n.compare(n.size() - 2, 2, "_l") == 0))
+      c.fail("give the coordinate without its side suffix (\"ankle_angle\", not \"ankle_angle_r\")");
+  }
 
   Vec3 vec3(const JsonCursor& c) {
     c.array();
@@ -297,7 +309,8 @@ public:
 
   void parse(const JsonCursor& root) {
     root.onlyKeys({"$schema", "format", "name", "description", "interpretation", "gravity", "ray_frames", "points",
-                   "mass_blocks", "base", "segments", "joints", "tissue_defaults", "sites", "helpers", "published"});
+                   "mass_blocks", "base", "segments", "joints", "tissue_defaults", "sites", "helpers", "published",
+                   "subject"});
     if (root.at("format").string() != kAnatomyFormat)
       root.at("format").fail(std::string("expected \"") + kAnatomyFormat + "\"");
     a_.name = root.at("name").string();
@@ -314,6 +327,12 @@ public:
       a_.gravity_direction = g.at("direction").string();
       if (a_.gravity_direction != "+z")
         g.at("direction").fail("gravity must point along +z of the model frame (z is down by definition)");
+    }
+
+    if (root.has("subject")) {
+      const JsonCursor s = root.at("subject");
+      s.onlyKeys({"body_mass", "note"});
+      a_.body_mass = quantity(s.at("body_mass"), Dim::Mass);
     }
 
     {
@@ -404,8 +423,12 @@ public:
         js.child = name(j.at("child"));
         if (js.type == "revolute") {
           j.onlyKeys({"name", "type", "parent", "child", "positive", "axis", "location", "stiffness", "damping",
-                      "q_rest", "note"});
+                      "q_rest", "opensim_coordinate", "note"});
           js.positive = j.at("positive").string();
+          if (j.has("opensim_coordinate")) {
+            js.opensim_coordinate = j.at("opensim_coordinate").string();
+            checkCoordinateName(j.at("opensim_coordinate"), js.opensim_coordinate);
+          }
           js.axis = axis(j.at("axis"));
           js.stiffness = optQuantity(j, "stiffness", Dim::Stiffness);
           js.damping = optQuantity(j, "damping", Dim::Damping);
@@ -437,7 +460,7 @@ public:
       sites.array();
       for (std::size_t i = 0; i < sites.size(); ++i) {
         const JsonCursor s = sites.at(i);
-        s.onlyKeys({"name", "body", "point", "peak_grf", "thickness", "area", "tissue", "note"});
+        s.onlyKeys({"name", "body", "point", "peak_grf", "thickness", "area", "tissue", "region", "note"});
         SiteSpec site;
         site.ptr = s.pointer();
         site.name = s.at("name").string();
@@ -446,6 +469,11 @@ public:
         site.peak_grf = quantity(s.at("peak_grf"), Dim::Force);
         site.thickness = quantity(s.at("thickness"), Dim::Length);
         site.area = quantity(s.at("area"), Dim::Area);
+        if (s.has("region")) {
+          site.region = s.at("region").string();
+          if (site.region != "heel" && site.region != "metatarsal_heads" && site.region != "toes")
+            s.at("region").fail("expected \"heel\", \"metatarsal_heads\" or \"toes\"");
+        }
         if (s.has("tissue")) {
           const JsonCursor t = s.at("tissue");
           t.onlyKeys({"j", "k", "l", "m", "n", "note"});

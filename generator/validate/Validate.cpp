@@ -128,6 +128,7 @@ public:
     units();
     rayTables();
     if (!(a_.gravity.value > 0)) fail(a_.gravity.ptr + "/value", num(a_.gravity.value), "gravity must be > 0");
+    if (a_.body_mass) positive(*a_.body_mass);
 
     std::set<std::string> pointNames;
     for (const NamedPoint& np : a_.points) {
@@ -176,6 +177,7 @@ public:
     if (a_.base.joint_name == "ground") fail(a_.base.ptr + "/joint", jsonQuoted("ground"), "\"ground\" is reserved");
     std::map<std::string, std::string> parentOf;   // child -> parent
     std::map<std::string, const JointSpec*> jointOfChild;
+    std::map<std::string, const JointSpec*> coordinates;
     for (const JointSpec& j : a_.joints) {
       unique(jointSet, j.name, j.ptr + "/name", "joint");
       jointNames_.insert(j.name);
@@ -193,6 +195,12 @@ public:
       location(j);
       if (j.stiffness) nonNegative(*j.stiffness);
       if (j.damping) nonNegative(*j.damping);
+      if (!j.opensim_coordinate.empty()) {
+        const auto [it, fresh] = coordinates.emplace(j.opensim_coordinate, &j);
+        if (!fresh)
+          fail(j.ptr + "/opensim_coordinate", jsonQuoted(j.opensim_coordinate),
+               "joint " + jsonQuoted(it->second->name) + " already maps to this OpenSim coordinate");
+      }
     }
     for (const SegmentSpec& s : a_.segments)
       if (!jointOfChild.count(s.name)) fail(s.ptr + "/name", jsonQuoted(s.name), "segment is not the child of any joint");

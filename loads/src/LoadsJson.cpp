@@ -27,13 +27,14 @@ const UnitRow kUnits[] = {
     {"torque", "N cm", 1e-2, "N m"}, {"torque", "N mm", 1e-3, "N m"}, {"force", "N", 1, "N"},
     {"force", "kN", 1e3, "N"},       {"length", "m", 1, "m"},         {"length", "cm", 1e-2, "m"},
     {"length", "mm", 1e-3, "m"},     {"time", "s", 1, "s"},           {"time", "ms", 1e-3, "s"},
+    {"mass", "kg", 1, "kg"},         {"mass", "g", 1e-3, "kg"},
 };
 
 // The unit kind a curve quantity is measured in.
 const char* kindOf(const std::string& quantity) {
   if (quantity == "angle") return "angle";
   if (quantity == "torque" || quantity.rfind("base_moment", 0) == 0) return "torque";
-  if (quantity == "grf" || quantity.rfind("base_force", 0) == 0) return "force";
+  if (quantity == "grf" || quantity.rfind("shear", 0) == 0 || quantity.rfind("base_force", 0) == 0) return "force";
   if (quantity == "penetration") return "length";
   return "time";
 }
@@ -150,7 +151,8 @@ Curve makeCurve(const std::string& pointer, const std::string& owner, const std:
 StanceLoads readLoadsText(const std::string& file, const std::string& text) {
   const Json doc = parseJsonText(file, text);
   const JsonCursor root(file, doc);
-  root.onlyKeys({"$schema", "name", "synthetic", "description", "sources", "stance_duration", "joints", "sites", "base"});
+  root.onlyKeys({"$schema", "name", "synthetic", "description", "sources", "stance_duration", "torques", "body_mass",
+                 "joints", "sites", "base"});
   StanceLoads L;
   L.file = file;
   L.hash = fnv1a64Hex(text);
@@ -180,6 +182,17 @@ StanceLoads readLoadsText(const std::string& file, const std::string& text) {
     }
     L.duration_s = v;
   }
+  if (root.has("body_mass")) {
+    const JsonCursor b = root.at("body_mass");
+    b.onlyKeys({"value", "unit", "source"});
+    L.body_mass = b.at("value").positive() * unitFactor(b.at("unit"), "mass");
+    L.body_mass_source = b.at("source").string();
+    if (L.body_mass < kMinBodyMass || L.body_mass > kMaxBodyMass) {
+      char rule[96];
+      std::snprintf(rule, sizeof rule, "a body mass must lie in [%g, %g] kg", kMinBodyMass, kMaxBodyMass);
+      b.at("value").fail(rule);
+    }
+  }
   const JsonCursor joints = root.at("joints");
   for (const auto& [name, node] : joints.object().items()) {
     checkName(joints, name);
@@ -193,14 +206,35 @@ StanceLoads readLoadsText(const std::string& file, const std::string& text) {
     for (const auto& [name, node] : sites.object().items()) {
       checkName(sites, name);
       const JsonCursor s = sites.at(name);
-      s.onlyKeys({"grf", "penetration"});
+      s.onlyKeys({"grf", "shear", "penetration"});
       // Both may be given: the measured force loads the site, and the penetration drives
       // the tissue model alone, so the two can be compared (never added).
       if (!s.has("grf") && !s.has("penetration"))
         s.fail("a site needs \"grf\" (a force curve) or \"penetration\" (for the tissue model), or both");
       if (s.has("grf")) L.grf.emplace(name, parseCurve(s.at("grf"), name, "grf"));
+      if (s.has("shear")) {
+        const JsonCursor sh = s.at("shear");
+        if (!s.has("grf")) sh.fail("a site's shear force needs its vertical force \"grf\" beside it");
+        sh.onlyKeys({"x", "y"});
+        L.shear.emplace(name, std::array<Curve, 2>{parseCurve(sh.at("x"), name, "shear_x"),
+                                                   parseCurve(sh.at("y"), name, "shear_y")});
+      }
       if (s.has("penetration")) L.penetration.emplace(name, parseCurve(s.at("penetration"), name, "penetration"));
     }
+  }
+  // Torques: as declared; without a declaration, the file's torque curves if it has any,
+  // else derived, so that a file of angles and forces verifies against any model.
+  if (root.has("torques")) {
+    const JsonCursor t = root.at("torques");
+    const std::string s = t.string();
+    if (s == "given") L.torques = TorqueSource::Given;
+    else if (s == "inverse-dynamics") L.torques = TorqueSource::InverseDynamics;
+    else t.fail("expected \"given\" or \"inverse-dynamics\"");
+    if (L.torques == TorqueSource::InverseDynamics && !L.torque.empty())
+      throw InputError(file, L.torque.begin()->second.pointer, "a torque curve",
+                       "the file declares \"torques\": \"inverse-dynamics\"; torque curves go with \"torques\": \"given\"");
+  } else {
+    L.torques = L.torque.empty() ? TorqueSource::InverseDynamics : TorqueSource::Given;
   }
   if (root.has("base")) {
     const JsonCursor b = root.at("base");
@@ -255,6 +289,10 @@ std::string loadsToText(const StanceLoads& L, const std::string& schema_ref) {
     o << "\n  ],\n";
   }
   o << "  \"stance_duration\": {\"value\": " << num(L.duration_s) << ", \"unit\": \"s\"},\n";
+  o << "  \"torques\": " << str(toString(L.torques)) << ",\n";
+  if (L.body_mass > 0)
+    o << "  \"body_mass\": {\"value\": " << num(L.body_mass) << ", \"unit\": \"kg\", \"source\": " << str(L.body_mass_source)
+      << "},\n";
   o << "  \"joints\": {";
   bool first = true;
   for (const auto& [name, c] : L.angle) {
@@ -283,6 +321,14 @@ std::string loadsToText(const StanceLoads& L, const std::string& schema_ref) {
         o << (firstCurve ? "" : ",\n      ") << "\"" << (m == &L.grf ? "grf" : "penetration") << "\": ";
         writeCurve(o, it->second, "    ");
         firstCurve = false;
+        if (m != &L.grf) continue;
+        if (auto sh = L.shear.find(name); sh != L.shear.end()) {
+          o << ",\n      \"shear\": {\n        \"x\": ";
+          writeCurve(o, sh->second[0], "        ");
+          o << ",\n        \"y\": ";
+          writeCurve(o, sh->second[1], "        ");
+          o << "\n      }";
+        }
       }
       o << "}";
       first = false;

@@ -17,6 +17,10 @@ constexpr std::size_t kMaxKnots = 100000;
 constexpr double kMinStanceSeconds = 1e-3;
 constexpr double kMaxStanceSeconds = 60;
 
+// Body masses accepted, kg: from a small child to the heaviest adults measured.
+constexpr double kMinBodyMass = 5;
+constexpr double kMaxBodyMass = 400;
+
 // Reads and validates a loads file. Throws InputError (FILE:POINTER: VALUE: RULE, or
 // FILE:LINE:COL for malformed JSON) on any bad input.
 StanceLoads readLoadsFile(const std::string& path);

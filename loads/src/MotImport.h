@@ -1,36 +1,49 @@
 #pragma once
-// OpenSim walking data (.mot) to stance loads: angles of the ankle (TC), subtalar (TCN)
-// and MTP (MP) joints from inverse kinematics, and the vertical ground reaction force
-// spread over the 7 contact sites.
+// OpenSim walking data (.mot) to stance loads for one model: the angles of the model's
+// joints that declare an OpenSim coordinate (Joint::opensim_coordinate, e.g. TC <-
+// ankle_angle_r), and the whole ground reaction (three force components, the centre of
+// pressure along and across the foot, the free moment) spread over the model's contact
+// sites so that the total force and its moment about the ankle are kept exactly. The
+// torques are left to the verifier's inverse dynamics ("torques": "inverse-dynamics").
 //
 // Stance phases: maximal intervals in which the vertical force (lab Y, up) exceeds the
 // threshold, with both crossings inside the data (crossing times interpolated linearly
 // between samples). Intervals shorter than kMinImportStance are flicker around the
-// threshold, not stances. A stance is usable when the IK file covers it.
+// threshold, not stances. A stance is usable when the IK file covers it. The loads span
+// the stance widened to the last sample of zero force before heel strike and the first
+// after toe-off (at most kMaxEdgeWiden on each side), so that every force starts and
+// ends at 0 and no stance edge makes a jump.
 //
-// Spreading the force (the "COP rule"): the centre of pressure (COP) is expressed
-// relative to the foot as its progression along the walking direction since heel strike,
+// Lab frame to G (x forward, y lateral, z down; docs/loads.md): the walking direction
+// d = +-1 along lab X is the sign of the propulsive horizontal force over the second
+// half of stance; x_G = d X, z_G = -Y, y_G = d Z for a right foot. A left foot is
+// mirrored onto the (right) model: y_G = -d Z, and moments turn sign accordingly.
+//
+// The centre of pressure relative to the foot: its progression since heel strike,
 //   u(t) = d (p_x(t) - p_x(t0)) + v_belt (t - t0),
-// where d = +-1 is the walking direction along lab X (the sign of the propulsive
-// horizontal force in the second half of stance) and v_belt the belt speed. On a treadmill
-// the foot rides backwards on the belt; from heel-off on the COP stays under the
-// metatarsal heads, which move with the belt, so v_belt is the lab COP's backward speed
-// over 55-85 % of stance (least squares; 0 when the COP moves forward there, as
-// over ground). s = u / u(t1) in [0, 1] is the COP's fraction of its heel-to-toe-off
-// travel. The force is split by the lever rule between three stations along the foot:
-// the heel (TCN) at s = 0, the metatarsal heads at s = kMetatarsalHeadFraction and the
-// first toe (MP) at s = 1. That keeps the total force and the COP position along the
-// foot. The metatarsal-head share goes to 1T-5T and 2T in proportion to the peak forces
-// of thesis Table 4.5.1 (medio-lateral COP is not used).
+// with v_belt the belt speed of a treadmill (the lab COP's backward speed over 55-85 %
+// of stance, where it stays under the metatarsal heads; 0 over ground), and its lateral
+// shift since heel strike. s = u / u(t1) in [0, 1] places it on the model's sole: the
+// heel sites at s = 0, the metatarsal-head sites at s = kMetatarsalHeadFraction and the
+// toe sites at s = 1 (Model sites' "region"), at the ground under them (the site points
+// lowered by their tissue thickness), in the pose of the angles at that instant.
+//
+// The spread: the lever rule between those three regions (within a region in proportion
+// to the sites' peak_grf) gives each site its share of the force vector; a least-norm
+// correction, weighted by the shares, then moves force between the sites until their
+// moment about the ankle (the base body's origin) equals the measured one,
+// (P - A) x F + M_free. The total force is the measured one by construction.
 #include <string>
 #include <vector>
 
+#include "generator/model/Model.h"
 #include "loads/src/StanceLoads.h"
 
 namespace footmbs::loads {
 
 constexpr double kMinImportStance = 0.1;           // s
 constexpr double kMetatarsalHeadFraction = 0.7;    // of the COP's heel-to-toe-off travel
+constexpr double kMaxEdgeWiden = 0.05;             // s, at each stance edge
 
 struct MotImportOptions {
   char side = 'r';           // 'r' or 'l'
@@ -40,7 +53,7 @@ struct MotImportOptions {
 };
 
 struct StancePhase {
-  double t0 = 0, t1 = 0;     // heel strike, toe-off, s
+  double t0 = 0, t1 = 0;     // heel strike, toe-off (threshold crossings), s
   bool usable = false;       // covered by the IK data
 };
 
@@ -48,14 +61,18 @@ struct MotImportResult {
   StanceLoads loads;                  // SI; angles written back in deg
   std::vector<StancePhase> phases;    // every complete stance in the GRF file
   int chosen = -1;                    // index into phases
+  double t0 = 0, t1 = 0;              // the span of the loads (the widened stance), s
   double walking_direction = 1, belt_speed = 0, cop_travel = 0;  // -, m/s, m (relative to the foot)
+  double max_moment_residual = 0;     // N m: |sum of site moments - measured| after the spread
   std::string report;                 // lines for the user: phases, ranges, peaks
 };
 
 // Complete stance phases (rise and fall both inside the data).
 std::vector<StancePhase> detectStances(const std::vector<double>& t, const std::vector<double>& f, double threshold);
 
-// Throws InputError naming the file and line for anything it cannot use.
-MotImportResult importMot(const std::string& ikPath, const std::string& grfPath, const MotImportOptions& opt);
+// Throws InputError naming the file and line (or the model file and pointer) for
+// anything it cannot use.
+MotImportResult importMot(const std::string& ikPath, const std::string& grfPath, const Model& model,
+                          const std::string& modelFile, const MotImportOptions& opt);
 
 }  // namespace footmbs::loads

@@ -8,10 +8,15 @@
 
 namespace footmbs::loads {
 
+const char* toString(TorqueSource t) { return t == TorqueSource::Given ? "given" : "inverse-dynamics"; }
+
 std::vector<const Curve*> StanceLoads::curves() const {
   std::vector<const Curve*> all;
-  for (const auto* m : {&angle, &torque, &grf, &penetration})
+  for (const auto* m : {&angle, &torque, &grf})
     for (const auto& [name, c] : *m) all.push_back(&c);
+  for (const auto& [name, xy] : shear)
+    for (const Curve& c : xy) all.push_back(&c);
+  for (const auto& [name, c] : penetration) all.push_back(&c);
   for (const auto* b : {&base_force_G, &base_moment_G})
     if (*b)
       for (const Curve& c : **b) all.push_back(&c);
@@ -56,6 +61,8 @@ Sample sample(const StanceLoads& loads, double percent) {
   }
   for (const auto& [joint, c] : loads.torque) s.tau[joint] = at(loads, c, percent).value;
   for (const auto& [site, c] : loads.grf) s.grf[site] = at(loads, c, percent).value;
+  for (const auto& [site, xy] : loads.shear)
+    s.shear[site] = Eigen::Vector2d(at(loads, xy[0], percent).value, at(loads, xy[1], percent).value);
   for (const auto& [site, c] : loads.penetration) {
     const auto e = at(loads, c, percent);
     s.penetration[site] = e.value;

@@ -16,21 +16,35 @@ namespace footmbs::loads {
 
 using Vec3 = Eigen::Vector3d;
 
+// Where the joint torques come from. Given: the file's torque curves (0 for a joint
+// without one). Inverse dynamics: the verifier derives, for the model at hand, the
+// torques that make the angle curves happen under the file's external loads, so that
+// the loads fit any model they are used with.
+enum class TorqueSource { Given, InverseDynamics };
+const char* toString(TorqueSource t);
+
 struct StanceLoads {
   std::string name, file, hash;      // hash: FNV-1a of the file's bytes (empty if built in memory)
   bool synthetic = false;
   std::string description;
   std::vector<std::string> sources;
   double duration_s = 0;
+  TorqueSource torques = TorqueSource::InverseDynamics;
+  // The subject's body mass, kg (0: not given), to give torques per kg; its source.
+  double body_mass = 0;
+  std::string body_mass_source;
   std::map<std::string, Curve> angle, torque;   // by joint name; rad, N m
   std::map<std::string, Curve> grf;             // by site name: vertical force on the foot, N, pushing
                                                 // it up (along -z of the model frame G)
+  // By site name (only where a grf is given): the horizontal force on the foot at the
+  // site, x and y components in G, N.
+  std::map<std::string, std::array<Curve, 2>> shear;
   std::map<std::string, Curve> penetration;     // by site name: tissue penetration, m
   // Base (leg) load at the base body's origin, in G: x, y, z curves.
   std::optional<std::array<Curve, 3>> base_force_G, base_moment_G;
 
   double perPercentToPerSecond() const { return 100.0 / duration_s; }
-  // Every curve, in file order of kinds: angles, torques, grf, penetration, base.
+  // Every curve, in file order of kinds: angles, torques, grf, shear, penetration, base.
   std::vector<const Curve*> curves() const;
   // All jumps and kinks of all curves (see Curve::jumps), ordered by curve then percent.
   std::vector<CurveJump> jumps() const;
@@ -40,6 +54,7 @@ struct Sample {
   double percent = 0, time_s = 0;
   std::map<std::string, double> q, qdot, qddot, tau;                 // by joint
   std::map<std::string, double> grf, penetration, penetration_rate;  // by site
+  std::map<std::string, Eigen::Vector2d> shear;                      // by site, x and y in G
   Vec3 base_force_G = Vec3::Zero(), base_moment_G = Vec3::Zero();
 };
 

@@ -53,13 +53,41 @@ inline double forceX(const DesignStance (&st)[N], double t) {
   return 0;
 }
 
+// What the lab's lateral axis Z carries beyond the forward and vertical components:
+// a medio-lateral force, the COP's lateral path and the free moment about Y, each a
+// closed form over the stance; `scale` multiplies all three (0 gives the 2-D gait).
+struct Lateral {
+  double scale = 1;
+  double shift = 0;        // m, added to the lateral COP throughout (a foot placed elsewhere)
+  double freeExtra = 0;    // N m, added to the free moment during stance
+};
+template <std::size_t N>
+inline double forceZ(const DesignStance (&st)[N], double t, const Lateral& l) {
+  for (const auto& s : st)
+    if (t > s.ts && t < s.te) return l.scale * 30 * std::sin(M_PI * (t - s.ts) / (s.te - s.ts));
+  return 0;
+}
+template <std::size_t N>
+inline double copZ(const DesignStance (&st)[N], double t, const Lateral& l) {
+  for (const auto& s : st)
+    if (t >= s.ts - 0.05 && t <= s.te + 0.05) return 0.1 + l.shift + l.scale * 0.015 * (t - s.ts) / (s.te - s.ts);
+  return 0;
+}
+template <std::size_t N>
+inline double torqueY(const DesignStance (&st)[N], double t, const Lateral& l) {
+  for (const auto& s : st)
+    if (t > s.ts && t < s.te) return l.scale * 2 * std::sin(2 * M_PI * (t - s.ts) / (s.te - s.ts)) + l.freeExtra;
+  return 0;
+}
+
 inline std::string num(double v) {
   char b[40];
   std::snprintf(b, sizeof b, "%.10f", v);
   return b;
 }
 
-// IK style: nRows=/nColumns=/inDegrees=, 100 Hz over 0-3 s.
+// IK style: nRows=/nColumns=/inDegrees=, 100 Hz over 0-3 s. The left side carries the
+// right side's angles (a mirrored foot moves the same way).
 inline std::string ikText(bool withDegrees = true) {
   std::string s = "Coordinates\nversion=1\nnRows=301\nnColumns=7\n";
   if (withDegrees) s += "inDegrees=yes\n";
@@ -70,22 +98,59 @@ inline std::string ikText(bool withDegrees = true) {
   for (int i = 0; i <= 300; ++i) {
     const double t = i / 100.0;
     s += "      " + num(t) + "\t" + num(ankleDeg(t)) + "\t" + num(subtalarDeg(t)) + "\t" + num(mtpDeg(t)) + "\t" +
-         num(-ankleDeg(t)) + "\t" + num(-subtalarDeg(t)) + "\t" + num(0.5 * mtpDeg(t)) + "\n";
+         num(ankleDeg(t)) + "\t" + num(subtalarDeg(t)) + "\t" + num(mtpDeg(t)) + "\n";
   }
   return s;
 }
 
+// What the left plate carries: its own designed stances (kLeftStances), or the mirror
+// image of the right plate (the same stances, with the lateral force, COP and free
+// moment turned), which a left foot's import must read exactly as the right one's.
+enum class LeftPlate { Design, MirrorOfRight };
+
 // GRF style: name/datacolumns/datarows/range, tab-padded header lines, 1 kHz over 0-4 s.
-inline std::string grfText() {
+inline std::string grfText(const Lateral& lat = {}, LeftPlate leftPlate = LeftPlate::Design) {
+  const int rows = 4001;
+  std::string s = "name test_grf.mot\t\t\ndatacolumns 19\t\t\ndatarows " + std::to_string(rows) +
+                  "\t\t\nrange 0 4\t\t\nendheader\t\t\n";
+  s += "                time\t     ground_force_vx\t     ground_force_vy\t     ground_force_vz\t     ground_force_px\t"
+       "     ground_force_py\t     ground_force_pz\t     l_ground_force_vx\t     l_ground_force_vy\t     l_ground_force_vz\t"
+       "     l_ground_force_px\t     l_ground_force_py\t     l_ground_force_pz\t     ground_torque_x\t     ground_torque_y\t"
+       "     ground_torque_z\t     l_ground_torque_x\t     l_ground_torque_y\t     l_ground_torque_z\n";
+  const bool mirror = leftPlate == LeftPlate::MirrorOfRight;
+  for (int i = 0; i < rows; ++i) {
+    const double t = i / 1000.0;
+    // A 30 N blip of 20 ms at 0.2 s: above the threshold, too short for a stance.
+    const double blip = (t > 0.2 && t < 0.22) ? 30 : 0;
+    const double right[6] = {forceX(kRightStances, t), force(kRightStances, t) + blip, forceZ(kRightStances, t, lat),
+                             copLab(kRightStances, t), -0.0075, copZ(kRightStances, t, lat)};
+    double left[6] = {forceX(kLeftStances, t), force(kLeftStances, t), forceZ(kLeftStances, t, lat),
+                      copLab(kLeftStances, t), -0.0075, copZ(kLeftStances, t, lat)};
+    if (mirror) {
+      for (int k = 0; k < 6; ++k) left[k] = right[k];
+      left[1] -= blip;
+      left[2] = -left[2];
+      left[5] = -left[5];
+    }
+    s += num(t);
+    for (double v : right) s += "\t" + num(v);
+    for (double v : left) s += "\t" + num(v);
+    s += "\t" + num(0) + "\t" + num(torqueY(kRightStances, t, lat)) + "\t" + num(0);
+    const double leftTorque = mirror ? -torqueY(kRightStances, t, lat) : torqueY(kLeftStances, t, lat);
+    s += "\t" + num(0) + "\t" + num(leftTorque) + "\t" + num(0) + "\n";
+  }
+  return s;
+}
+
+// The GRF file without the lateral columns (vz, pz, torques), as some exports are.
+inline std::string grfText2d() {
   const int rows = 4001;
   std::string s = "name test_grf.mot\t\t\ndatacolumns 7\t\t\ndatarows " + std::to_string(rows) + "\t\t\nrange 0 4\t\t\nendheader\t\t\n";
   s += "                time\t     ground_force_vx\t     ground_force_vy\t     ground_force_px\t     l_ground_force_vx\t"
        "     l_ground_force_vy\t     l_ground_force_px\n";
   for (int i = 0; i < rows; ++i) {
     const double t = i / 1000.0;
-    // A 30 N blip of 20 ms at 0.2 s: above the threshold, too short for a stance.
-    const double blip = (t > 0.2 && t < 0.22) ? 30 : 0;
-    s += num(t) + "\t" + num(forceX(kRightStances, t)) + "\t" + num(force(kRightStances, t) + blip) + "\t" +
+    s += num(t) + "\t" + num(forceX(kRightStances, t)) + "\t" + num(force(kRightStances, t)) + "\t" +
          num(copLab(kRightStances, t)) + "\t" + num(forceX(kLeftStances, t)) + "\t" + num(force(kLeftStances, t)) + "\t" +
          num(copLab(kLeftStances, t)) + "\n";
   }

@@ -25,12 +25,13 @@ TEST_CASE("cli import-mot: writes a loads file, prints the phases, same bytes tw
   REQUIRE(b.status == 0);
   CHECK(ft::slurp(dir + "/a.json") == ft::slurp(dir + "/b.json"));
   CHECK(ft::slurp(dir + "/a.json").find("\"synthetic\": false") != std::string::npos);
-  // The written file passes the loads reader: check exits 1 because the threshold force
-  // at heel strike and toe-off is a jump under "zero" (reported at 0 % and 100 %).
+  // The written file passes the loads reader, and its forces start and end at zero: no
+  // jump anywhere (the stance is widened to where the designed force is 0).
   const auto c = ft::runCli("loads check " + shellQuote(dir + "/a.json"), "c");
-  CHECK(c.status == 1);
-  CHECK(c.out.find("JUMP: /sites/") != std::string::npos);
-  CHECK(c.out.find("(stance boundary)") != std::string::npos);
+  INFO(c.out);
+  CHECK(c.status == 0);
+  CHECK(c.out.find("no value jumps") != std::string::npos);
+  CHECK(c.out.find("JUMP") == std::string::npos);
 }
 
 TEST_CASE("cli import-mot: bad input exits 2 with one line and writes nothing", "[cli][bad]") {

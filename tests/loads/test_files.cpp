@@ -3,8 +3,11 @@
 #include <catch2/catch.hpp>
 
 #include <cmath>
+#include <cstdlib>
+#include <filesystem>
 #include <map>
 
+#include "generator/common/FileIO.h"
 #include "generator/common/InputError.h"
 #include "generator/common/Json.h"
 #include "loads/src/Loads.h"
@@ -50,15 +53,17 @@ TEST_CASE("synthetic loads: every joint and site, declared synthetic, no jumps",
   CHECK(L.synthetic);
   CHECK(L.description.find("SYNTHETIC") != std::string::npos);
   CHECK(L.description.find("Table 4.5.1") != std::string::npos);
-  CHECK(L.duration_s == Approx(0.79));
-  for (const char* j : {"TC", "TCN", "TT", "1T", "3T", "4T", "5T", "MP"}) {
-    CHECK(L.angle.count(j) == 1);
-    CHECK(L.torque.count(j) == 1);
-  }
+  CHECK(L.duration_s == 0.79);
+  for (const char* j : {"TC", "TCN", "TT", "1T", "3T", "4T", "5T", "MP"}) CHECK(L.angle.count(j) == 1);
   CHECK(L.angle.size() == 8);
+  // The torques are the verifier's inverse dynamics for whatever model it verifies.
+  CHECK(L.torques == TorqueSource::InverseDynamics);
+  CHECK(L.torque.empty());
   CHECK(L.grf.size() == 7);
-  // Balanced penetrations (footmbs loads balance) beside the GRFs, for the tissue case.
+  // Penetrations beside the GRFs, for the tissue case alone.
   CHECK(L.penetration.size() == 7);
+  // subject01's body mass (../shared/data README: 714 N over g).
+  CHECK_THAT(L.body_mass, Catch::Matchers::WithinAbs(714 / 9.80665, 0.05));
   CHECK(L.hash.size() == 16);
   for (const auto& j : L.jumps()) INFO(describe(j));
   CHECK(L.jumps().empty());
@@ -73,13 +78,14 @@ TEST_CASE("synthetic site forces peak at thesis Table 4.5.1, never pull, load he
     const Curve& c = L.grf.at(site);
     const auto [mx, at] = curveMax(c);
     INFO(site);
-    CHECK(mx == Approx(peak).margin(0.005));
+    // Table 4.5.1 prints 0.01 N; the curve's maximum is that peak to half a digit.
+    CHECK_THAT(mx, Catch::Matchers::WithinAbs(peak, 0.005));
     peakAt[site] = at;
     start[site] = onset(c, 0.01, peak);
     for (int k = 0; k <= 2000; ++k) CHECK(c.evalPercent(k / 20.0).value >= -1e-9);
     // Exactly unloaded at heel strike and toe-off, so policy "zero" jumps nowhere.
-    CHECK(c.evalPercent(0).value == Approx(0).margin(1e-9));
-    CHECK(c.evalPercent(100).value == Approx(0).margin(1e-9));
+    CHECK_THAT(c.evalPercent(0).value, Catch::Matchers::WithinAbs(0, 1e-9));
+    CHECK_THAT(c.evalPercent(100).value, Catch::Matchers::WithinAbs(0, 1e-9));
   }
   for (const char* head : {"1T", "2T", "3T", "4T", "5T"}) {
     INFO(head);
@@ -121,14 +127,33 @@ TEST_CASE("synthetic total vertical force has the double hump of walking", "[syn
 }
 
 TEST_CASE("synthetic angle ranges are those of real gait", "[synthetic]") {
+  // Against measured gait, not against the generator's own parameters: the ankle and
+  // subtalar ranges of subject01's first right stance (0.618-1.409 s, ../shared/data).
+  const std::string ik = footmbs::test::sharedPath("data/opensim-subject01/subject01_walk1_ik.mot");
+  if (!std::filesystem::exists(ik)) {
+    if (std::getenv("FOOTMBS_NO_SHARED_DATA")) return;
+    FAIL(ik << " is missing (set FOOTMBS_NO_SHARED_DATA=1 where it is absent by design)");
+  }
+  const MotTable t = readMotText(ik, footmbs::readInputFile(ik));
+  const auto measured = [&](const char* column) {
+    const auto& y = t.columns[t.find(column)];
+    double lo = 1e300, hi = -1e300;
+    for (std::size_t i = 0; i < y.size(); ++i)
+      if (t.time()[i] >= 0.618 && t.time()[i] <= 1.409) lo = std::min(lo, y[i]), hi = std::max(hi, y[i]);
+    return std::pair{lo, hi};
+  };
   const auto& L = synthetic();
   const auto range = [&](const char* j) { return footmbs::test::angleRangeDeg(L, j); };
-  CHECK(range("TC").first == Approx(-4).margin(0.01));
-  CHECK(range("TC").second == Approx(16).margin(0.01));
-  CHECK(range("TCN").first == Approx(-7).margin(0.01));
-  CHECK(range("TCN").second == Approx(13).margin(0.01));
-  CHECK(L.angle.at("MP").evalPercent(100).value * 180 / M_PI == Approx(30).margin(0.5));
-  CHECK(L.angle.at("MP").evalPercent(40).value * 180 / M_PI == Approx(0).margin(1));
+  for (const auto& [joint, column] : {std::pair{"TC", "ankle_angle_r"}, std::pair{"TCN", "subtalar_angle_r"}}) {
+    INFO(joint);
+    const auto [lo, hi] = measured(column);
+    CHECK_THAT(range(joint).first, Catch::Matchers::WithinAbs(lo, 1.0));
+    CHECK_THAT(range(joint).second, Catch::Matchers::WithinAbs(hi, 1.0));
+  }
+  // The first toe extends only after heel-off, to about 30 deg at toe-off (Scott & Winter
+  // 1993; subject01's IK holds its mtp angle at 0, so this is the published figure).
+  CHECK_THAT(L.angle.at("MP").evalPercent(100).value * 180 / M_PI, Catch::Matchers::WithinAbs(30, 0.5));
+  CHECK_THAT(L.angle.at("MP").evalPercent(40).value * 180 / M_PI, Catch::Matchers::WithinAbs(0, 1));
   for (const char* j : {"TT", "1T", "3T", "4T", "5T"}) {
     INFO(j);
     CHECK(range(j).first > -5);
@@ -137,21 +162,19 @@ TEST_CASE("synthetic angle ranges are those of real gait", "[synthetic]") {
   }
 }
 
-TEST_CASE("synthetic torques have the magnitudes of walking (docs/loads.md)", "[synthetic]") {
-  // The torques are balanced against the default model by `footmbs loads balance`
-  // (inverse dynamics; tests/verify/test_balance.cpp checks that they are). Here: their
-  // size. Ankle plantarflexor moment late in stance: about 1.4 N m/kg for 70 kg.
+TEST_CASE("synthetic penetrations reach the default tissue law's reference strain at each site's peak force", "[synthetic]") {
+  // Table 4.5.1 thickness times the reference strain 0.6 of anatomy/scott-winter-1993.json,
+  // where the tissue spring alone carries the site's peak GRF.
+  const std::map<std::string, double> thickness = {{"TCN", 0.018}, {"1T", 0.013}, {"2T", 0.013}, {"3T", 0.013},
+                                                   {"4T", 0.013},  {"5T", 0.013}, {"MP", 0.005}};
   const auto& L = synthetic();
-  double tcMin = 0, tcMax = 0;
-  for (double p = 0; p <= 100; p += 0.5) {
-    const auto s = sample(L, p);
-    tcMin = std::min(tcMin, s.tau.at("TC"));
-    tcMax = std::max(tcMax, s.tau.at("TC"));
-    for (const auto& [j, t] : s.tau) CHECK(std::abs(t) < 120);
+  for (const auto& [site, t] : thickness) {
+    INFO(site);
+    const auto [peak, at] = curveMax(L.penetration.at(site));
+    CHECK_THAT(peak, Catch::Matchers::WithinAbs(0.6 * t, 1e-9));
+    // Where the force peaks, the penetration does.
+    CHECK_THAT(at, Catch::Matchers::WithinAbs(curveMax(L.grf.at(site)).second, 1e-6));
   }
-  CHECK(tcMin < -80);
-  CHECK(tcMin > -110);
-  CHECK(tcMax < 20);   // a small dorsiflexor moment at heel strike only
 }
 
 TEST_CASE("loads writer: same loads give the same bytes and read back to the same curves", "[file]") {
@@ -163,12 +186,16 @@ TEST_CASE("loads writer: same loads give the same bytes and read back to the sam
   CHECK(R.synthetic == L.synthetic);
   CHECK(R.description == L.description);
   CHECK(R.sources == L.sources);
+  CHECK(R.torques == L.torques);
+  CHECK(R.body_mass == L.body_mass);
   REQUIRE(R.curves().size() == L.curves().size());
   for (double p = 0; p <= 100; p += 3.3) {
     const auto x = sample(L, p), y = sample(R, p);
-    for (const auto& [j, v] : x.q) CHECK(y.q.at(j) == Approx(v).margin(1e-10));
-    for (const auto& [j, v] : x.tau) CHECK(y.tau.at(j) == Approx(v).margin(1e-7));
-    for (const auto& [s, v] : x.grf) CHECK(y.grf.at(s) == Approx(v).margin(1e-7));
+    // 10 significant digits written: angles of a few degrees to 1e-10 rad, forces of
+    // hundreds of N to 1e-7 N.
+    for (const auto& [j, v] : x.q) CHECK_THAT(y.q.at(j), Catch::Matchers::WithinAbs(v, 1e-10));
+    for (const auto& [s, v] : x.grf) CHECK_THAT(y.grf.at(s), Catch::Matchers::WithinAbs(v, 1e-7));
+    for (const auto& [s, v] : x.penetration) CHECK_THAT(y.penetration.at(s), Catch::Matchers::WithinAbs(v, 1e-12));
   }
   CHECK(loadsToText(R, "../schema/loads.schema.json") == a);
 }
@@ -226,6 +253,20 @@ TEST_CASE("bad loads files give one line naming file, pointer, value and rule", 
       {"base frame", replaced(good, "\"joints\"", "\"base\": {\"frame\": \"B\", \"force\": {}}, \"joints\""), "/base/frame", "model frame"},
       {"duplicate key", replaced(good, "\"name\": \"t\",", "\"name\": \"t\", \"name\": \"u\","), "1:", "duplicate key"},
       {"too many knots", bigCurve(kMaxKnots + 1), "/joints/TC/angle/percent", "2 to 100000"},
+      {"unknown torque source", replaced(good, "\"joints\"", "\"torques\": \"guessed\", \"joints\""), "/torques",
+       "\"given\" or \"inverse-dynamics\""},
+      {"torque curve with derived torques",
+       replaced(replaced(good, "\"joints\"", "\"torques\": \"inverse-dynamics\", \"joints\""), "]}}}}",
+                "]}, \"torque\": {\"unit\": \"N m\", \"outside\": \"zero\", \"percent\": [0, 100], \"value\": [0, 0]}}}}"),
+       "/joints/MP/torque", "go with \"torques\": \"given\""},
+      {"shear without a vertical force",
+       replaced(good, "\"joints\"", "\"sites\": {\"TCN\": {\"penetration\": {\"unit\": \"mm\", \"outside\": \"zero\", "
+                "\"percent\": [0, 100], \"value\": [0, 0]}, \"shear\": {}}}, \"joints\""),
+       "/sites/TCN/shear", "needs its vertical force"},
+      {"body mass of a mouse", replaced(good, "\"joints\"", "\"body_mass\": {\"value\": 20, \"unit\": \"g\", \"source\": \"s\"}, \"joints\""),
+       "/body_mass/value", "[5, 400] kg"},
+      {"body mass without a unit", replaced(good, "\"joints\"", "\"body_mass\": {\"value\": 70, \"source\": \"s\"}, \"joints\""),
+       "/body_mass", "unit"},
   };
   for (const auto& c : cases) {
     INFO(c.name);
@@ -264,8 +305,12 @@ TEST_CASE("schema and reader agree on fields, policies, units and limits", "[fil
     return k;
   };
   // The reader's onlyKeys lists (LoadsJson.cpp), sorted as nlohmann sorts keys.
-  CHECK(keys(schema.at("properties")) == std::vector<std::string>{"$schema", "base", "description", "joints", "name",
-                                                                   "sites", "sources", "stance_duration", "synthetic"});
+  CHECK(keys(schema.at("properties")) == std::vector<std::string>{"$schema", "base", "body_mass", "description", "joints",
+                                                                   "name", "sites", "sources", "stance_duration",
+                                                                   "synthetic", "torques"});
+  CHECK(schema.at("properties").at("torques").at("enum") == footmbs::Json({"given", "inverse-dynamics"}));
+  CHECK(keys(schema.at("properties").at("sites").at("additionalProperties").at("properties")) ==
+        std::vector<std::string>{"grf", "penetration", "shear"});
   const auto& curve = schema.at("$defs").at("curve");
   CHECK(keys(curve.at("properties")) ==
         std::vector<std::string>{"end_condition", "outside", "percent", "source", "unit", "value"});

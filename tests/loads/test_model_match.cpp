@@ -1,5 +1,6 @@
-// The default loads fit the default model: every joint has an angle and a torque curve,
-// every contact site a force; a name the model lacks is an input error at its pointer.
+// The default loads fit the default model: every joint has an angle curve (its torque is
+// derived), every contact site a force; a name the model lacks is an input error at its
+// pointer.
 #include <catch2/catch.hpp>
 
 #include "generator/common/InputError.h"
@@ -20,8 +21,8 @@ TEST_CASE("synthetic loads give every revolute joint and every site of the defau
     ++revolute;
     INFO(j.name);
     CHECK(L.angle.count(j.name) == 1);
-    CHECK(L.torque.count(j.name) == 1);
   }
+  CHECK(L.torques == TorqueSource::InverseDynamics);
   CHECK(revolute == 8);
   for (const auto& s : model.sites) {
     INFO(s.name);

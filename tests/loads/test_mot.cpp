@@ -1,36 +1,58 @@
-// OpenSim .mot reading and import: stance detection, angles, the COP rule, bad input by
-// FILE:LINE(:COL); and the real subject01 files when ../shared is present.
+// OpenSim .mot reading and import: stance detection, the angles of the model's declared
+// coordinates, the whole ground reaction kept (force and moment about the ankle), the
+// mirror of a left foot, the body mass, bad input by FILE:LINE(:COL); and the real
+// subject01 files of ../shared.
 #include <catch2/catch.hpp>
 
+#include <Eigen/Geometry>
+
 #include <cmath>
+#include <cstdlib>
 #include <filesystem>
 
 #include "generator/common/InputError.h"
+#include "generator/compile/Compiler.h"
+#include "generator/model/Poses.h"
 #include "loads/src/Loads.h"
 #include "tests/loads/LoadsTestFiles.h"
 #include "tests/loads/MotTestFiles.h"
 #include "tests/support/Cli.h"
 
 using namespace footmbs::loads;
+using footmbs::Mat3;
+using footmbs::Model;
+using footmbs::Vec3;
 namespace ft = footmbs::test;
+using Catch::Matchers::WithinAbs;
+using Catch::Matchers::WithinRel;
 
 namespace {
 
-struct Files {
-  std::string dir, ik, grf;
-};
+constexpr double kG = 9.80665;
 
-const Files& files() {
-  static const Files f = [] {
-    Files f;
-    f.dir = ft::scratchDir("loads-mot");
-    f.ik = f.dir + "/ik.mot";
-    f.grf = f.dir + "/grf.mot";
-    ft::spit(f.ik, ft::ikText());
-    ft::spit(f.grf, ft::grfText());
-    return f;
-  }();
+const Model& model() {
+  static const Model m = footmbs::compileAnatomyFile(ft::sourcePath("anatomy/scott-winter-1993.json"));
+  return m;
+}
+
+// Each file in a directory of its own (scratchDir empties the directory it names).
+std::string write(const std::string& name, const std::string& text, const std::string& tag = "loads-mot") {
+  const std::string path = ft::scratchDir(tag + "-" + name) + "/" + name;
+  ft::spit(path, text);
+  return path;
+}
+
+const std::string& ikFile() {
+  static const std::string f = write("ik.mot", ft::ikText());
   return f;
+}
+const std::string& grfFile() {
+  static const std::string f = write("grf.mot", ft::grfText());
+  return f;
+}
+
+MotImportResult import(const std::string& grf, MotImportOptions opt = {}) {
+  return importMot(ikFile(), grf, model(), "default.json", opt);
 }
 
 // Crossing of the half-sine force with the threshold: the designed heel strike and toe-off.
@@ -53,6 +75,34 @@ void expectError(F&& f, const std::string& file, const std::string& where, const
   }
 }
 
+// The model's joint angles of one sample, in the model's q.
+Eigen::VectorXd poseAt(const Sample& s) {
+  Eigen::VectorXd q = Eigen::VectorXd::Zero(model().nq);
+  for (const auto& [joint, v] : s.q) q[model().joints[model().jointIndex(joint)].q_index] = v;
+  return q;
+}
+
+// The site forces of one sample (on the foot, in G) and their resultant and moment
+// about the ankle (the base origin), from the model's own kinematics.
+struct Resultant {
+  Vec3 force = Vec3::Zero(), moment = Vec3::Zero(), ankle = Vec3::Zero();
+  std::vector<Vec3> sites;
+};
+Resultant resultant(const StanceLoads& L, double pct) {
+  const Sample s = sample(L, pct);
+  const Eigen::VectorXd q = poseAt(s);
+  Resultant r;
+  r.ankle = footmbs::bodyPoses(model(), q).front().p_GoBo_G;
+  r.sites = footmbs::sitePositions(model(), q);
+  for (std::size_t i = 0; i < model().sites.size(); ++i) {
+    const std::string& n = model().sites[i].name;
+    const Vec3 f(s.shear.at(n).x(), s.shear.at(n).y(), -s.grf.at(n));
+    r.force += f;
+    r.moment += (r.sites[i] - r.ankle).cross(f);
+  }
+  return r;
+}
+
 }  // namespace
 
 TEST_CASE("mot reader: both header styles, labels, rows, degrees", "[mot]") {
@@ -62,10 +112,10 @@ TEST_CASE("mot reader: both header styles, labels, rows, degrees", "[mot]") {
   CHECK(ik.rows() == 301);
   CHECK(ik.labels_line == 11);
   CHECK(ik.row_line.front() == 12);
-  CHECK(ik.columns[ik.find("mtp_angle_r")][150] == Approx(30));
+  CHECK_THAT(ik.columns[ik.find("mtp_angle_r")][150], WithinAbs(30, 1e-9));
   const auto grf = readMotText("grf.mot", ft::grfText());
   CHECK(grf.labels.front() == "time");
-  CHECK(grf.labels.size() == 7);  // the header's trailing tabs add no labels
+  CHECK(grf.labels.size() == 19);  // the header's trailing tabs add no labels
   CHECK(grf.rows() == 4001);
   CHECK_FALSE(grf.in_degrees.has_value());
 }
@@ -76,105 +126,214 @@ TEST_CASE("stance detection: complete phases above the threshold, flicker and cu
   REQUIRE(phases.size() == 3);  // not the 20 ms blip
   for (std::size_t i = 0; i < 3; ++i) {
     const auto [t0, t1] = crossing(ft::kRightStances[i], 20);
-    CHECK(phases[i].t0 == Approx(t0).margin(1e-6));
-    CHECK(phases[i].t1 == Approx(t1).margin(1e-6));
+    // Linear interpolation between 1 kHz samples of a sine: within 1e-6 s.
+    CHECK_THAT(phases[i].t0, WithinAbs(t0, 1e-6));
+    CHECK_THAT(phases[i].t1, WithinAbs(t1, 1e-6));
   }
   // A force that starts or ends above the threshold is no complete stance.
   CHECK(detectStances({0, 1, 2, 3}, {100, 100, 0, 0}, 20).empty());
   CHECK(detectStances({0, 1, 2, 3}, {0, 0, 100, 100}, 20).empty());
   const auto one = detectStances({0, 1, 2, 3}, {0, 100, 100, 0}, 20);
   REQUIRE(one.size() == 1);
-  CHECK(one[0].t0 == Approx(0.2));
-  CHECK(one[0].t1 == Approx(2.8));
+  CHECK_THAT(one[0].t0, WithinAbs(0.2, 1e-15));
+  CHECK_THAT(one[0].t1, WithinAbs(2.8, 1e-15));
 }
 
-TEST_CASE("import: angles, duration, total force and its spread by the COP rule", "[mot][import]") {
-  const auto& f = files();
-  MotImportOptions opt;
-  const auto R = importMot(f.ik, f.grf, opt);
+TEST_CASE("import: the declared coordinates' angles over the stance widened to zero force", "[mot][import]") {
+  const auto R = import(grfFile());
   REQUIRE(R.phases.size() == 3);
   CHECK(R.phases[0].usable);
   CHECK(R.phases[1].usable);
   CHECK_FALSE(R.phases[2].usable);  // 3.1-3.9 s lies beyond the IK data (0-3 s)
   CHECK(R.chosen == 0);
-  const double t0 = R.phases[0].t0, t1 = R.phases[0].t1, T = t1 - t0;
+  // The designed force is 0 at 0.5 s and 1.3 s exactly: the loads span the whole bump.
+  CHECK_THAT(R.t0, WithinAbs(ft::kRightStances[0].ts, 1e-12));
+  CHECK_THAT(R.t1, WithinAbs(ft::kRightStances[0].te, 1e-12));
   const StanceLoads& L = R.loads;
-  CHECK(L.duration_s == Approx(T));
+  CHECK_THAT(L.duration_s, WithinAbs(0.8, 1e-12));
   CHECK_FALSE(L.synthetic);
+  CHECK(L.torques == TorqueSource::InverseDynamics);
   CHECK(L.torque.empty());
-  CHECK(R.walking_direction == 1);
-  CHECK(R.belt_speed == Approx(ft::kBelt).epsilon(1e-6));
-  const auto& ds = ft::kRightStances[0];
-  const auto tauD = [&](double t) { return (t - ds.ts) / (ds.te - ds.ts); };
-  const double u1 = ft::copFoot(tauD(t1)) - ft::copFoot(tauD(t0));
-  CHECK(R.cop_travel == Approx(u1).epsilon(1e-6));
+  // The model declares TC, TCN and MP (ankle_angle, subtalar_angle, mtp_angle).
+  CHECK(L.angle.size() == 3);
   const double r = M_PI / 180;
   for (int k = 0; k <= 100; ++k) {
-    const double p = k, t = t0 + p / 100 * T;
+    const double p = k, t = R.t0 + p / 100 * (R.t1 - R.t0);
     const auto s = sample(L, p);
     INFO("at " << p << " %");
-    CHECK(s.q.at("TC") == Approx(ft::ankleDeg(t) * r).margin(1e-6));
-    CHECK(s.q.at("TCN") == Approx(ft::subtalarDeg(t) * r).margin(1e-6));
-    CHECK(s.q.at("MP") == Approx(ft::mtpDeg(t) * r).margin(1e-6));
+    // At the knots the spline in time, resampled and written with 10 digits.
+    CHECK_THAT(s.q.at("TC"), WithinAbs(ft::ankleDeg(t) * r, 1e-6));
+    CHECK_THAT(s.q.at("TCN"), WithinAbs(ft::subtalarDeg(t) * r, 1e-6));
+    CHECK_THAT(s.q.at("MP"), WithinAbs(ft::mtpDeg(t) * r, 1e-6));
     // The MTP angle is linear in time: its rate is exact.
-    CHECK(s.qdot.at("MP") == Approx(20 * r).margin(1e-6));
-    double total = 0;
-    for (const auto& [site, v] : s.grf) total += v;
-    const double F = ft::force(ft::kRightStances, t);
-    CHECK(total == Approx(F).margin(0.01));
-    // Lever rule between heel (0), metatarsal heads (0.7) and toe (1).
-    const double sf = std::clamp((ft::copFoot(tauD(t)) - ft::copFoot(tauD(t0))) / u1, 0.0, 1.0);
-    const double heel = sf < 0.7 ? 1 - sf / 0.7 : 0, toe = sf > 0.7 ? (sf - 0.7) / 0.3 : 0;
-    CHECK(s.grf.at("TCN") == Approx(heel * F).margin(0.02));
-    CHECK(s.grf.at("MP") == Approx(toe * F).margin(0.02));
-    CHECK(s.grf.at("5T") == Approx((1 - heel - toe) * F * 180.25 / 684.74).margin(0.02));
-    CHECK(s.grf.at("1T") == Approx((1 - heel - toe) * F * 37.43 / 684.74).margin(0.02));
+    CHECK_THAT(s.qdot.at("MP"), WithinAbs(20 * r, 1e-6));
   }
-  // Policies: angles hold, forces are zero off the ground, so the threshold force at
-  // heel strike and toe-off shows up as jumps at the stance boundaries only.
+  // Every force starts and ends at 0: no stance edge makes a value jump.
   for (const auto& j : L.jumps()) {
-    CHECK(j.quantity == "grf");
-    CHECK(j.at_stance_boundary);
+    INFO(describe(j));
+    CHECK(j.derivative_only);
   }
+  CHECK(R.walking_direction == 1);
+  CHECK_THAT(R.belt_speed, WithinRel(ft::kBelt, 1e-6));
+  const auto [t0, t1] = crossing(ft::kRightStances[0], 20);
+  const auto tauD = [&](double t) { return (t - 0.5) / 0.8; };
+  CHECK_THAT(R.cop_travel, WithinRel(ft::copFoot(tauD(t1)) - ft::copFoot(tauD(t0)), 1e-6));
   CHECK(R.report.find("stance 1: ") != std::string::npos);
   CHECK(R.report.find("(no IK)") != std::string::npos);
 }
 
-TEST_CASE("import: --stance picks another phase, --side l reads the l_ columns", "[mot][import]") {
-  const auto& f = files();
+TEST_CASE("import: the sites carry the whole measured force and its moment about the ankle", "[mot][import]") {
+  const auto R = import(grfFile());
+  const StanceLoads& L = R.loads;
+  REQUIRE(L.shear.size() == model().sites.size());
+  const ft::Lateral lat;
+  // The importer's own heel strike and toe-off (linear between 1 kHz samples).
+  const double t0 = R.phases[0].t0, t1 = R.phases[0].t1;
+  const auto tauD = [&](double t) { return (t - 0.5) / 0.8; };
+  int dwell = 0;
+  for (int k = 0; k <= 100; ++k) {
+    const double t = 0.5 + k / 100.0 * 0.8;
+    INFO("at " << k << " %");
+    const Resultant res = resultant(L, k);
+    // The force in G: x forward (+X), y lateral (+Z for a right foot), z down (-Y).
+    const Vec3 F(ft::forceX(ft::kRightStances, t), ft::forceZ(ft::kRightStances, t, lat), -ft::force(ft::kRightStances, t));
+    CHECK_THAT(res.force.x(), WithinAbs(F.x(), 1e-6));
+    CHECK_THAT(res.force.y(), WithinAbs(F.y(), 1e-6));
+    CHECK_THAT(res.force.z(), WithinAbs(F.z(), 1e-6));
+    // The centre of pressure on the sole (docs/loads.md): s, its heel-to-toe-off travel
+    // relative to the foot, on the line through the regions' peak-weighted centres
+    // (heel at 0, metatarsal heads at 0.7, toes at 1), shifted across by the lateral
+    // COP's travel since heel strike; the free moment about lab Y is one about -z in G.
+    // Checked while the COP dwells near the heads (50-90 % of the designed stance),
+    // where s is known in closed form.
+    const double tau = tauD(t);
+    if (tau < 0.52 || tau > 0.88) continue;
+    ++dwell;
+    const double u0 = ft::copFoot(tauD(t0));
+    const double sTravel = (ft::copFoot(tau) - u0) / (ft::copFoot(tauD(t1)) - u0);
+    Vec3 anchor[3] = {Vec3::Zero(), Vec3::Zero(), Vec3::Zero()};
+    double weight[3] = {0, 0, 0};
+    const char* regions[3] = {"heel", "metatarsal_heads", "toes"};
+    for (std::size_t i = 0; i < model().sites.size(); ++i)
+      for (int g = 0; g < 3; ++g)
+        if (model().sites[i].region == regions[g]) {
+          anchor[g] += model().sites[i].peak_grf * res.sites[i];
+          weight[g] += model().sites[i].peak_grf;
+        }
+    for (int g = 0; g < 3; ++g) anchor[g] /= weight[g];
+    REQUIRE(sTravel > 0.7);
+    Vec3 P = anchor[1] + (sTravel - 0.7) / 0.3 * (anchor[2] - anchor[1]);
+    P.y() = anchor[0].y() + ft::copZ(ft::kRightStances, t, lat) - ft::copZ(ft::kRightStances, t0, lat);
+    const Vec3 M = (P - res.ankle).cross(F) + Vec3(0, 0, -ft::torqueY(ft::kRightStances, t, lat));
+    // The belt speed is a least-squares estimate from the lab COP: the moment is kept to
+    // that of a COP within 2 micrometres of the rule's point.
+    for (int a = 0; a < 3; ++a) CHECK_THAT(res.moment[a], WithinAbs(M[a], 2e-6 * F.norm()));
+  }
+  CHECK(dwell > 20);
+  CHECK(R.max_moment_residual < 1e-9);
+}
+
+TEST_CASE("import: where the foot stands on the plate changes nothing; its lateral motion and free moment do",
+          "[mot][import]") {
+  const auto base = import(grfFile());
+  ft::Lateral shifted;
+  shifted.shift = 0.04;   // the same step 4 cm further right on the belt
+  auto moved = import(write("grf.mot", ft::grfText(shifted), "loads-mot-shifted"));
+  // The files differ (their hashes are recorded); the loads must not.
+  moved.loads.sources = base.loads.sources;
+  CHECK(loadsToText(moved.loads, "s") == loadsToText(base.loads, "s"));
+  // A free moment 5 N m larger during stance turns the sites' moment about z by -5 N m
+  // (z points down), and nothing else.
+  ft::Lateral twisted;
+  twisted.freeExtra = 5;
+  const auto turned = import(write("grf-twisted.mot", ft::grfText(twisted)));
+  for (int k = 10; k <= 90; k += 10) {
+    INFO("at " << k << " %");
+    const Resultant a = resultant(base.loads, k), b = resultant(turned.loads, k);
+    CHECK_THAT(b.moment.z() - a.moment.z(), WithinAbs(-5, 1e-6));
+    CHECK_THAT(b.moment.x() - a.moment.x(), WithinAbs(0, 1e-6));
+    CHECK_THAT(b.moment.y() - a.moment.y(), WithinAbs(0, 1e-6));
+    CHECK_THAT((b.force - a.force).norm(), WithinAbs(0, 1e-6));
+  }
+}
+
+TEST_CASE("import: a left foot is the mirror image of a right one", "[mot][import]") {
+  const std::string grf = write("grf-mirror.mot", ft::grfText({}, ft::LeftPlate::MirrorOfRight));
+  MotImportOptions left;
+  left.side = 'l';
+  const auto L = import(grf, left), R = import(grf);
+  REQUIRE(L.phases.size() == R.phases.size());
+  for (int k = 0; k <= 100; k += 5) {
+    INFO("at " << k << " %");
+    const Sample a = sample(L.loads, k), b = sample(R.loads, k);
+    for (const auto& [site, f] : b.grf) {
+      CHECK_THAT(a.grf.at(site), WithinAbs(f, 1e-6));
+      CHECK_THAT(a.shear.at(site).x(), WithinAbs(b.shear.at(site).x(), 1e-6));
+      CHECK_THAT(a.shear.at(site).y(), WithinAbs(b.shear.at(site).y(), 1e-6));
+    }
+    CHECK_THAT(a.q.at("TC"), WithinAbs(b.q.at("TC"), 1e-12));
+  }
+}
+
+TEST_CASE("import: --stance picks another phase, --threshold moves the edges", "[mot][import]") {
   MotImportOptions opt;
   opt.stance = 2;
-  const auto R2 = importMot(f.ik, f.grf, opt);
+  const auto R2 = import(grfFile(), opt);
   CHECK(R2.chosen == 1);
-  CHECK(R2.loads.duration_s == Approx(R2.phases[1].t1 - R2.phases[1].t0));
+  CHECK_THAT(R2.loads.duration_s, WithinAbs(0.8, 1e-12));
   opt.stance = 1;
-  opt.side = 'l';
-  const auto L = importMot(f.ik, f.grf, opt);
-  REQUIRE(L.phases.size() == 1);
-  const auto [t0, t1] = crossing(ft::kLeftStances[0], 20);
-  CHECK(L.phases[0].t0 == Approx(t0).margin(1e-6));
-  CHECK(L.phases[0].t1 == Approx(t1).margin(1e-6));
-  CHECK(sample(L.loads, 50).q.at("TC") == Approx(-ft::ankleDeg((t0 + t1) / 2) * M_PI / 180).margin(1e-6));
-  opt.side = 'r';
   opt.threshold_N = 650;  // closer to the peak: shorter stances
-  const auto H = importMot(f.ik, f.grf, opt);
+  const auto H = import(grfFile(), opt);
   const auto [h0, h1] = crossing(ft::kRightStances[0], 650);
-  CHECK(H.phases[0].t0 == Approx(h0).margin(1e-5));
-  CHECK(H.phases[0].t1 == Approx(h1).margin(1e-5));
+  CHECK_THAT(H.phases[0].t0, WithinAbs(h0, 1e-5));
+  CHECK_THAT(H.phases[0].t1, WithinAbs(h1, 1e-5));
+  // 650 N is far from zero force: no sample of zero force lies within reach of the edges.
+  CHECK(H.t0 == H.phases[0].t0);
+}
+
+TEST_CASE("import: the body mass from both plates over the whole gait cycles", "[mot][import]") {
+  const auto R = import(grfFile());
+  // Right heel strikes at the 20 N crossings of stances 1 and 3: between them the right
+  // foot's stances 1 (from its crossing) and 2 and the left stance, each half-sine
+  // integrating to A T (1 - cos(pi x / T)) / pi from its start to x.
+  const double ta = crossing(ft::kRightStances[0], 20).first, tb = crossing(ft::kRightStances[2], 20).first;
+  const double T = 0.8, A = ft::kForceAmp;
+  const auto partial = [&](double x) { return A * T / M_PI * (1 - std::cos(M_PI * x / T)); };
+  const double impulse = (partial(T) - partial(ta - 0.5)) + partial(T) + partial(T) + partial(tb - 3.1);
+  // Linear interpolation of 1 kHz samples integrates the half-sines to about 1e-6.
+  CHECK_THAT(R.loads.body_mass, WithinRel(impulse / (tb - ta) / kG, 1e-5));
+  CHECK(R.loads.body_mass_source.find("gait cycles") != std::string::npos);
+}
+
+TEST_CASE("import: a file without lateral columns imports with them as 0, and says so", "[mot][import]") {
+  const auto R = import(write("grf-2d.mot", ft::grfText2d()));
+  CHECK(R.report.find("taken as 0") != std::string::npos);
+  for (int k = 0; k <= 100; k += 10) {
+    const double t = 0.5 + k / 100.0 * 0.8;
+    const Resultant res = resultant(R.loads, k);
+    CHECK_THAT(res.force.y(), WithinAbs(0, 1e-6));
+    CHECK_THAT(res.force.z(), WithinAbs(-ft::force(ft::kRightStances, t), 1e-6));
+  }
 }
 
 TEST_CASE("import: the same inputs give byte-identical loads files", "[mot][import]") {
-  const auto& f = files();
-  const auto a = loadsToText(importMot(f.ik, f.grf, {}).loads, "../schema/loads.schema.json");
-  const auto b = loadsToText(importMot(f.ik, f.grf, {}).loads, "../schema/loads.schema.json");
+  const auto a = loadsToText(import(grfFile()).loads, "../schema/loads.schema.json");
+  const auto b = loadsToText(import(grfFile()).loads, "../schema/loads.schema.json");
   CHECK(a == b);
   // And what is written reads back as a valid loads file with the same samples.
   const auto R = readLoadsText("imported.json", a);
-  CHECK(sample(R, 42).q.at("TC") == Approx(sample(importMot(f.ik, f.grf, {}).loads, 42).q.at("TC")).margin(1e-9));
+  const auto direct = import(grfFile()).loads;
+  for (double p : {0.0, 13.7, 42.0, 99.5}) {
+    CHECK_THAT(sample(R, p).q.at("TC"), WithinAbs(sample(direct, p).q.at("TC"), 1e-9));
+    CHECK_THAT(sample(R, p).grf.at("TCN"), WithinAbs(sample(direct, p).grf.at("TCN"), 1e-6));
+    CHECK_THAT(sample(R, p).shear.at("5T").y(), WithinAbs(sample(direct, p).shear.at("5T").y(), 1e-6));
+  }
+  CHECK(R.torques == TorqueSource::InverseDynamics);
+  CHECK_THAT(R.body_mass, WithinRel(direct.body_mass, 1e-9));
 }
 
 TEST_CASE("bad .mot input: FILE:LINE or FILE:LINE:COL, value and rule", "[mot][bad]") {
-  const std::string ik = ft::ikText(), grf = ft::grfText();
+  const std::string ik = ft::ikText(), grf = ft::grfText2d();
   const auto swap = [](std::string s, const std::string& a, const std::string& b) {
     const auto at = s.find(a);
     REQUIRE(at != std::string::npos);
@@ -204,34 +363,46 @@ TEST_CASE("bad .mot input: FILE:LINE or FILE:LINE:COL, value and rule", "[mot][b
               "x.mot", "13:1", "time must increase strictly");
   expectError([&] { readMotText("x.mot", swap(grf, "datarows 4001", "datarows 4000")); }, "x.mot", "3", "declares 4000 rows");
 
-  const auto& f = files();
-  const std::string dir = ft::scratchDir("loads-mot-bad");
-  ft::spit(dir + "/nodeg.mot", ft::ikText(false));
-  expectError([&] { importMot(dir + "/nodeg.mot", f.grf, {}); }, dir + "/nodeg.mot", "1", "degrees");
-  ft::spit(dir + "/nomtp.mot", swap(ik, "mtp_angle_r", "mtp_angle_x"));
-  expectError([&] { importMot(dir + "/nomtp.mot", f.grf, {}); }, dir + "/nomtp.mot", "11", "no column \"mtp_angle_r\"");
+  const std::string nodeg = write("nodeg.mot", ft::ikText(false));
+  expectError([&] { importMot(nodeg, grfFile(), model(), "m.json", {}); }, nodeg, "1", "degrees");
+  const std::string nomtp = write("nomtp.mot", swap(ik, "mtp_angle_r", "mtp_angle_x"));
+  expectError([&] { importMot(nomtp, grfFile(), model(), "m.json", {}); }, nomtp, "11", "no column \"mtp_angle_r\"");
   MotImportOptions opt;
   opt.threshold_N = 5000;
-  expectError([&] { importMot(f.ik, f.grf, opt); }, f.grf, "", "no complete stance phase");
+  expectError([&] { import(grfFile(), opt); }, grfFile(), "", "no complete stance phase");
   opt = {};
   opt.stance = 3;
-  expectError([&] { importMot(f.ik, f.grf, opt); }, "footmbs loads import-mot", "--stance", "only 2 usable");
+  expectError([&] { import(grfFile(), opt); }, "footmbs loads import-mot", "--stance", "only 2 usable");
   opt = {};
   opt.side = 'x';
-  expectError([&] { importMot(f.ik, f.grf, opt); }, "footmbs loads import-mot", "--side", "r or l");
+  expectError([&] { import(grfFile(), opt); }, "footmbs loads import-mot", "--side", "r or l");
   opt = {};
   opt.threshold_N = -1;
-  expectError([&] { importMot(f.ik, f.grf, opt); }, "footmbs loads import-mot", "--threshold", "> 0 N");
-  expectError([&] { importMot(dir + "/missing.mot", f.grf, {}); }, dir + "/missing.mot", "", "");
+  expectError([&] { import(grfFile(), opt); }, "footmbs loads import-mot", "--threshold", "> 0 N");
+  const std::string missing = ft::scratchDir("loads-mot-missing") + "/missing.mot";
+  expectError([&] { importMot(missing, grfFile(), model(), "m.json", {}); }, missing, "", "");
+  // A model that declares no correspondences cannot take OpenSim data.
+  Model bare = model();
+  for (auto& j : bare.joints) j.opensim_coordinate.clear();
+  expectError([&] { importMot(ikFile(), grfFile(), bare, "bare.json", {}); }, "bare.json", "/joints", "opensim_coordinate");
+  bare = model();
+  for (auto& s : bare.sites)
+    if (s.region == "toes") s.region.clear();
+  expectError([&] { importMot(ikFile(), grfFile(), bare, "bare.json", {}); }, "bare.json", "/sites", "\"toes\"");
 }
 
-TEST_CASE("real subject01 files: stance phases, angle ranges and force peaks of the data README", "[mot][real]") {
+TEST_CASE("real subject01 files: stance phases, angle ranges, force peaks and body mass of the data README", "[mot][real]") {
   const std::string dir = ft::sharedPath("data/opensim-subject01");
   if (!std::filesystem::exists(dir + "/subject01_walk1_grf.mot")) {
-    WARN("skipped: " << dir << " is not present");
-    return;
+    // The data are part of every checkout's ../shared; a run without them is a broken
+    // set-up unless it says so on purpose.
+    if (std::getenv("FOOTMBS_NO_SHARED_DATA")) {
+      WARN("FOOTMBS_NO_SHARED_DATA is set: " << dir << " is absent by design");
+      return;
+    }
+    FAIL(dir << " is missing (set FOOTMBS_NO_SHARED_DATA=1 where it is absent by design)");
   }
-  const auto R = importMot(dir + "/subject01_walk1_ik.mot", dir + "/subject01_walk1_grf.mot", {});
+  const auto R = importMot(dir + "/subject01_walk1_ik.mot", dir + "/subject01_walk1_grf.mot", model(), "default.json", {});
   INFO(R.report);
   const double expected[3][2] = {{0.618, 1.409}, {1.852, 2.634}, {3.077, 3.841}};
   std::vector<StancePhase> usable;
@@ -239,33 +410,47 @@ TEST_CASE("real subject01 files: stance phases, angle ranges and force peaks of 
     if (p.usable) usable.push_back(p);
   REQUIRE(usable.size() == 3);
   for (int i = 0; i < 3; ++i) {
-    CHECK(usable[i].t0 == Approx(expected[i][0]).margin(0.002));
-    CHECK(usable[i].t1 == Approx(expected[i][1]).margin(0.002));
+    CHECK_THAT(usable[i].t0, WithinAbs(expected[i][0], 0.002));
+    CHECK_THAT(usable[i].t1, WithinAbs(expected[i][1], 0.002));
   }
   const StanceLoads& L = R.loads;
-  const auto range = [&](const char* j) { return footmbs::test::angleRangeDeg(L, j); };
-  CHECK(range("TC").first == Approx(-4.4).margin(0.1));
-  CHECK(range("TC").second == Approx(16.2).margin(0.1));
-  CHECK(range("TCN").first == Approx(-7.3).margin(0.1));
-  CHECK(range("TCN").second == Approx(12.6).margin(0.1));
+  // The README's ranges are over the stance proper (above 20 N).
+  const double p0 = 100 * (usable[0].t0 - R.t0) / (R.t1 - R.t0), p1 = 100 * (usable[0].t1 - R.t0) / (R.t1 - R.t0);
+  const auto range = [&](const char* j) {
+    double lo = 1e300, hi = -1e300;
+    for (int k = 0; k <= 1000; ++k) {
+      const double v = L.angle.at(j).evalPercent(p0 + (p1 - p0) * k / 1000).value * 180 / M_PI;
+      lo = std::min(lo, v), hi = std::max(hi, v);
+    }
+    return std::pair{lo, hi};
+  };
+  CHECK_THAT(range("TC").first, WithinAbs(-4.4, 0.1));
+  CHECK_THAT(range("TC").second, WithinAbs(16.2, 0.1));
+  CHECK_THAT(range("TCN").first, WithinAbs(-7.3, 0.1));
+  CHECK_THAT(range("TCN").second, WithinAbs(12.6, 0.1));
   // The sum over the sites is the measured vertical force: its double hump.
-  double p1 = 0, p2 = 0, a1 = 0, a2 = 0;
+  double a1 = 0, a2 = 0, pk1 = 0, pk2 = 0;
   std::vector<double> total;
   for (int k = 0; k <= 1000; ++k) {
     double F = 0;
     for (const auto& [site, c] : L.grf) F += c.evalPercent(k / 10.0).value;
     total.push_back(F);
-    if (k < 500 && F > p1) p1 = F, a1 = k;
-    if (k >= 500 && F > p2) p2 = F, a2 = k;
+    if (k < 500 && F > pk1) pk1 = F, a1 = k;
+    if (k >= 500 && F > pk2) pk2 = F, a2 = k;
   }
   double dip = 1e9;
   for (int k = static_cast<int>(a1); k <= a2; ++k) dip = std::min(dip, total[k]);
-  CHECK(p1 == Approx(766).margin(5));
-  CHECK(p2 == Approx(769).margin(5));
-  CHECK(dip == Approx(593).margin(5));
+  CHECK_THAT(pk1, WithinAbs(766, 5));
+  CHECK_THAT(pk2, WithinAbs(769, 5));
+  CHECK_THAT(dip, WithinAbs(593, 5));
   CHECK(R.report.find("peaks 766 N and 769 N, mid-stance dip 593 N") != std::string::npos);
   // A treadmill: the belt carries the foot back by most of the lab COP's travel.
   CHECK(R.belt_speed > 0.5);
   CHECK(R.cop_travel > 0.1);
   CHECK(R.cop_travel < 0.3);
+  // The data README: 714 N over two cycles, 72.8 kg; over all of the file's cycles too.
+  CHECK_THAT(L.body_mass, WithinAbs(72.8, 0.3));
+  // Every force starts and ends at zero.
+  for (const auto& j : L.jumps()) CHECK(j.derivative_only);
+  CHECK(R.max_moment_residual < 1e-9);
 }

@@ -1,77 +1,95 @@
-// The default loads are balanced against the default model: with their torques, gravity
-// and the GRFs, the model's forward dynamics reproduce the target spline accelerations
-// at every support point, in all three engines.
+// `footmbs loads balance` writes the ABA side's inverse dynamics as torque curves (and
+// the tissue penetrations that carry the GRFs). Checked against what does not share its
+// code: Simbody's forward dynamics must reproduce the target motion under the written
+// torques, to the rounding of the digits written; the tissue law must give back each
+// site's force at the written penetration.
 #include <catch2/catch.hpp>
 
+#include <Eigen/Cholesky>
+
 #include "generator/compile/Compiler.h"
+#include "generator/model/TissueLaw.h"
 #include "loads/src/Loads.h"
 #include "targets/aba/Aba.h"
 #include "targets/simbody/SimbodyEngine.h"
+#include "tests/support/Cli.h"
 #include "verify/Balance.h"
 #include "verify/StanceCases.h"
-#include "tests/support/Cli.h"
 
 using namespace footmbs;
+using Catch::Matchers::WithinAbs;
 
-TEST_CASE("default loads: torques are the inverse dynamics of the default model") {
-  const Model m = compileAnatomyFile(test::sourcePath("anatomy/scott-winter-1993.json"));
-  const loads::StanceLoads L = loads::readLoadsFile(test::sourcePath("loads/stance-synthetic.json"));
-  aba::AbaModel am(m);
-  aba::AbaData ad(am);
+namespace {
+
+const Model& defaultModel() {
+  static const Model m = compileAnatomyFile(test::sourcePath("anatomy/scott-winter-1993.json"));
+  return m;
+}
+
+const loads::StanceLoads& balanced() {
+  static const loads::StanceLoads B = [] {
+    const loads::StanceLoads L = loads::readLoadsFile(test::sourcePath("loads/stance-synthetic.json"));
+    // Through the file format, as the command writes it: 10 significant digits.
+    return loads::readLoadsText("balanced.json", loads::loadsToText(verify::balanceLoads(defaultModel(), L, {}), "loads.schema.json"));
+  }();
+  return B;
+}
+
+}  // namespace
+
+TEST_CASE("balanced loads: Simbody's forward dynamics reproduce the target at every support point") {
+  const Model& m = defaultModel();
+  const loads::StanceLoads& B = balanced();
+  REQUIRE(B.torques == loads::TorqueSource::Given);
+  REQUIRE(B.torque.size() == 8);
   sim::SimbodyEngine se(m);
-  DynamicsResult a = aba::makeResult(am), s = aba::makeResult(am);
+  DynamicsResult s = DynamicsResult{};
+  double worst = 0;
   for (int p = 0; p <= 100; ++p) {
-    const loads::Sample smp = loads::sample(L, p);
+    const loads::Sample smp = loads::sample(B, p);
     State st;
     Loading l;
     verify::buildCase(m, smp, verify::LoadCase::All, st, l);
-    aba::forwardDynamics(am, ad, st, l, a);
     se.forward(st, l, s);
     const Eigen::VectorXd target = verify::targetQddot(m, smp);
+    // The knots are the support points, so the splines give the written values there;
+    // each torque is off by at most half a unit in its 10th digit, and q'' by M^-1 of
+    // that (with Simbody's own rounding, 1e-9 of the same bound, beside it).
+    const Eigen::MatrixXd M = se.massMatrix(st);
+    const Eigen::MatrixXd Minv = M.llt().solve(Eigen::MatrixXd::Identity(m.nv, m.nv));
+    const Eigen::VectorXd bound = Minv.cwiseAbs() * (5e-10 * l.tau.cwiseAbs());
     for (int i = 0; i < m.nv; ++i) {
       INFO("coordinate " << i << " at " << p << " %");
-      // The torque curves are splines through the inverse-dynamics values at these very
-      // points, so the match is to rounding of the written digits (10 significant).
-      CHECK(a.qddot[i] == Approx(target[i]).margin(1e-4 * (1 + std::abs(target[i]))));
-      CHECK(s.qddot[i] == Approx(a.qddot[i]).margin(1e-9 * (1 + std::abs(a.qddot[i]))));
+      CHECK_THAT(s.qddot[i], WithinAbs(target[i], 1.01 * bound[i] + 1e-9 * (Minv.cwiseAbs() * l.tau.cwiseAbs())[i]));
+      worst = std::max(worst, std::abs(s.qddot[i] - target[i]) / bound[i]);
     }
   }
+  // The bound is of the right size: the rounding of 10 digits shows.
+  CHECK(worst > 1e-3);
 }
 
-TEST_CASE("balancing is a fixed point: balancing the balanced loads changes nothing") {
-  const Model m = compileAnatomyFile(test::sourcePath("anatomy/scott-winter-1993.json"));
-  const loads::StanceLoads L = loads::readLoadsFile(test::sourcePath("loads/stance-synthetic.json"));
-  const loads::StanceLoads B = verify::balanceLoads(m, L, {});
-  for (const auto& [joint, curve] : L.torque)
-    for (double p = 0; p <= 100; p += 1) {
+TEST_CASE("balancing reads only the angles and the forces: balancing balanced loads gives the same torques") {
+  const loads::StanceLoads B2 = verify::balanceLoads(defaultModel(), balanced(), {});
+  for (const auto& [joint, curve] : balanced().torque)
+    for (int p = 0; p <= 100; ++p) {
       INFO(joint << " at " << p << " %");
-      CHECK(B.torque.at(joint).evalPercent(p).value == Approx(curve.evalPercent(p).value).margin(1e-6));
+      // The same inverse dynamics of the same splines, written to 10 digits both times.
+      CHECK_THAT(B2.torque.at(joint).evalPercent(p).value,
+                 WithinAbs(curve.evalPercent(p).value, 1e-9 * (1 + std::abs(curve.evalPercent(p).value))));
     }
 }
 
-TEST_CASE("default loads: the sole tissue at the balanced penetrations carries exactly the GRFs") {
-  // penetration = thickness (F/j)^(1/k), so at rest the tissue spring pushes each site
-  // with its GRF: the tissue case and the GRF case must give the same accelerations, and
-  // each engine finds the penetration from its own site kinematics.
-  const Model m = compileAnatomyFile(test::sourcePath("anatomy/scott-winter-1993.json"));
-  const loads::StanceLoads L = loads::readLoadsFile(test::sourcePath("loads/stance-synthetic.json"));
-  aba::AbaModel am(m);
-  aba::AbaData ad(am);
-  sim::SimbodyEngine se(m);
-  DynamicsResult g = aba::makeResult(am), t = aba::makeResult(am), ts = aba::makeResult(am);
-  for (int p = 0; p <= 100; p += 5) {
-    const loads::Sample smp = loads::sample(L, p);
-    State sg, stt;
-    Loading lg, lt;
-    verify::buildCase(m, smp, verify::LoadCase::Grf, sg, lg);
-    verify::buildCase(m, smp, verify::LoadCase::Tissue, stt, lt);
-    aba::forwardDynamics(am, ad, sg, lg, g);
-    aba::forwardDynamics(am, ad, stt, lt, t);
-    se.forward(stt, lt, ts);
-    for (int i = 0; i < m.nv; ++i) {
-      INFO("coordinate " << i << " at " << p << " %");
-      CHECK(t.qddot[i] == Approx(g.qddot[i]).margin(1e-6 * (1 + std::abs(g.qddot[i]))));
-      CHECK(ts.qddot[i] == Approx(t.qddot[i]).margin(1e-9 * (1 + std::abs(t.qddot[i]))));
+TEST_CASE("balanced penetrations: the tissue spring carries each site's force there") {
+  // penetration = thickness (F/j)^(1/k): the tissue law of the model, evaluated at rest
+  // at the written penetration, gives F back to the rounding of 10 digits.
+  const Model& m = defaultModel();
+  const loads::StanceLoads& B = balanced();
+  for (const ContactSite& site : m.sites)
+    for (int p = 0; p <= 100; ++p) {
+      const double F = B.grf.at(site.name).evalPercent(p).value;
+      const double delta = B.penetration.at(site.name).evalPercent(p).value;
+      INFO(site.name << " at " << p << " %");
+      // dF/F = k d(delta)/delta: 3 x 5e-10 of the force.
+      CHECK_THAT(tissueForce(site, delta, 0), WithinAbs(F, 2e-9 * std::abs(F) + 1e-9));
     }
-  }
 }

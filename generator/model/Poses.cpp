@@ -1,0 +1,33 @@
+#include "generator/model/Poses.h"
+
+#include <Eigen/Geometry>
+
+namespace footmbs {
+
+std::vector<Pose> bodyPoses(const Model& m, const Eigen::VectorXd& q) {
+  std::vector<Pose> pose(m.bodies.size());
+  for (std::size_t b = 0; b < m.bodies.size(); ++b) {
+    const Joint& j = m.joints[m.bodies[b].parent_joint];
+    const Pose parent = j.parent == kGround ? Pose{} : pose[j.parent];
+    Mat3 R_PB = Mat3::Identity();
+    Vec3 p_JoBo_P = Vec3::Zero();
+    if (j.type == JointType::Revolute && j.axis_P.norm() > 0)
+      R_PB = Eigen::AngleAxisd(q[j.q_index], j.axis_P.normalized()).toRotationMatrix();
+    if (j.type == JointType::Free) {
+      R_PB = Eigen::Quaterniond(q[j.q_index], q[j.q_index + 1], q[j.q_index + 2], q[j.q_index + 3]).normalized().toRotationMatrix();
+      p_JoBo_P = q.segment<3>(j.q_index + 4);
+    }
+    pose[b].R_GB = parent.R_GB * R_PB;
+    pose[b].p_GoBo_G = parent.p_GoBo_G + parent.R_GB * (j.p_PoJo_P + p_JoBo_P);
+  }
+  return pose;
+}
+
+std::vector<Vec3> sitePositions(const Model& m, const Eigen::VectorXd& q) {
+  const std::vector<Pose> pose = bodyPoses(m, q);
+  std::vector<Vec3> out;
+  for (const ContactSite& s : m.sites) out.push_back(pose[s.body].p_GoBo_G + pose[s.body].R_GB * s.p_BoS_B);
+  return out;
+}
+
+}  // namespace footmbs

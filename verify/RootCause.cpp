@@ -1,0 +1,142 @@
+#include "verify/RootCause.h"
+
+#include <algorithm>
+#include <functional>
+#include <map>
+#include <set>
+
+namespace footmbs::verify {
+
+namespace {
+
+bool has(const Finding& f, const std::string& key) { return f.evidence.count(key) > 0; }
+
+// The joint named by an evidence key "<prefix><joint>", or "".
+std::string namedJoint(const Finding& f, const std::string& prefix) {
+  for (const auto& [k, v] : f.evidence)
+    if (k.rfind(prefix, 0) == 0) return k.substr(prefix.size());
+  return "";
+}
+
+bool isDynamicConsequence(const std::string& code) {
+  return code == "ill-conditioned-mass-matrix" || code == "engines-disagree" || code == "target-not-reproduced" ||
+         code == "simulation-energy-drift" || code == "power-balance" || code == "energies-disagree" ||
+         code == "torques-disagree" || code == "engine-build-failed";
+}
+
+bool isDimensional(const Finding& f) {
+  return f.code == "segment-density" || f.code == "cylinder-length" || f.code == "site-far-from-body" ||
+         f.code == "site-not-plantar" || (f.code == "unit-slip" && has(f, "radius_of_gyration"));
+}
+
+bool isPartSlip(const Finding& f) {
+  return (f.code == "unit-slip" && has(f, "size")) || f.code == "segment-density";
+}
+
+std::string slug(const Finding& f) {
+  for (const std::string* s : {&f.joint, &f.body, &f.load, &f.pointer})
+    if (!s->empty()) return f.code + ":" + *s;
+  return f.code;
+}
+
+}  // namespace
+
+void groupByRootCause(std::vector<Finding>& fs) {
+  std::map<std::string, int> seen;
+  for (Finding& f : fs) {
+    const std::string base = slug(f);
+    const int n = ++seen[base];
+    f.id = n == 1 ? base : base + "#" + std::to_string(n);
+    f.root = false;
+    f.caused_by.clear();
+  }
+  const int n = static_cast<int>(fs.size());
+  std::vector<int> parent(n, -1);   // the finding this one follows (-2: several roots, in multi)
+  std::vector<std::vector<int>> multi(n);
+  const auto find = [&](auto pred) -> int {
+    for (int i = 0; i < n; ++i)
+      if (pred(fs[i])) return i;
+    return -1;
+  };
+  const auto errorCode = [](const Finding& f, const char* code) { return f.code == code && f.severity == Severity::Error; };
+  std::vector<int> singularRoots;
+
+  // Rules 1-3: the static chain of a singular hinge.
+  for (int i = 0; i < n; ++i) {
+    Finding& f = fs[i];
+    if (f.code != "singular-hinge-inertia") continue;
+    if (!has(f, "own_fault")) {
+      const std::string cause = namedJoint(f, "caused_by_");
+      parent[i] = find([&](const Finding& g) { return g.code == "singular-hinge-inertia" && g.joint == cause && has(g, "own_fault"); });
+      continue;
+    }
+    singularRoots.push_back(i);
+    parent[i] = find([&](const Finding& g) {
+      return (errorCode(g, "coaxial-joints") && g.joint == f.joint) || (errorCode(g, "zero-axis") && g.joint == f.joint) ||
+             ((errorCode(g, "massless-body") || errorCode(g, "near-massless-body")) && g.body == f.body);
+    });
+  }
+  for (int i = 0; i < n; ++i) {
+    Finding& f = fs[i];
+    if ((f.code == "massless-body" || f.code == "near-massless-body") && f.severity != Severity::Error)
+      parent[i] = find([&](const Finding& g) { return errorCode(g, "coaxial-joints") && g.body == f.body; });
+    // Rule 4.
+    if (f.code == "implausible-acceleration") {
+      const std::string by = namedJoint(f, "explained_by_");
+      if (!by.empty())
+        parent[i] = find([&](const Finding& g) { return g.code == "singular-hinge-inertia" && g.joint == by; });
+      if (parent[i] < 0)
+        parent[i] = find([&](const Finding& g) { return errorCode(g, "curve-jump") && g.joint == f.joint; });
+    }
+    // Rule 5.
+    if (isDynamicConsequence(f.code) && !singularRoots.empty()) {
+      parent[i] = -2;
+      multi[i] = singularRoots;
+    }
+  }
+  // Rule 6: one body's dimensions, and one input field.
+  for (int i = 0; i < n; ++i) {
+    Finding& f = fs[i];
+    if (parent[i] != -1 || f.severity != Severity::Error) continue;
+    if (isDimensional(f))
+      parent[i] = find([&](const Finding& g) { return &g != &f && isPartSlip(g) && g.body == f.body && g.severity == Severity::Error &&
+                                                      !(f.code == "segment-density" && g.code == "segment-density"); });
+    if (parent[i] == -1 && !f.pointer.empty())
+      for (int k = 0; k < i; ++k)
+        if (fs[k].pointer == f.pointer && fs[k].input == f.input && parent[k] == -1 && fs[k].severity == Severity::Error) {
+          parent[i] = k;
+          break;
+        }
+  }
+  // Rule 7.
+  for (int i = 0; i < n; ++i)
+    if (fs[i].code == "foot-mass-fraction" && parent[i] == -1) {
+      for (int k = 0; k < n; ++k)
+        if (fs[k].code == "segment-density" && parent[k] == -1) multi[i].push_back(k);
+      if (!multi[i].empty()) parent[i] = -2;
+    }
+
+  // Follow each chain to its roots (a finding's parent is never itself; chains are short).
+  const std::function<void(int, std::set<int>&, int)> rootsOf = [&](int i, std::set<int>& out, int depth) {
+    if (depth > n) return;
+    if (parent[i] == -1) {
+      out.insert(i);
+      return;
+    }
+    if (parent[i] == -2) {
+      for (int k : multi[i]) rootsOf(k, out, depth + 1);
+      return;
+    }
+    rootsOf(parent[i], out, depth + 1);
+  };
+  for (int i = 0; i < n; ++i) {
+    std::set<int> roots;
+    rootsOf(i, roots, 0);
+    fs[i].root = roots.count(i) > 0;
+    if (fs[i].root) continue;
+    for (int r : roots) fs[i].caused_by.push_back(fs[r].id);
+    std::sort(fs[i].caused_by.begin(), fs[i].caused_by.end());
+  }
+}
+
+}  // namespace footmbs::verify

@@ -1,0 +1,66 @@
+#pragma once
+// The stance load cases over every sample, in one engine set: the joint torques (given,
+// or derived by each engine's own inverse dynamics), the six cases in every engine,
+// whether the target motion is reproduced, the engines' energies and the power balance.
+#include <string>
+#include <vector>
+
+#include "generator/common/Json.h"
+#include "verify/Comparison.h"
+#include "verify/Energy.h"
+#include "verify/EngineSet.h"
+#include "verify/Settings.h"
+#include "verify/StanceCases.h"
+
+namespace footmbs::loads {
+struct StanceLoads;
+}
+
+namespace footmbs::verify {
+
+// The largest of a relative difference over the samples, and where it came.
+struct Worst {
+  double rel = 0;          // Inf once a value was not finite
+  double at = 0;           // percent of stance
+  double abs = 0;          // the absolute difference there
+  double scale = 0;        // the scale it was judged against
+  bool measured = false;
+  void add(double a, double b, double scale, double at);
+  Json toJson(double tolerance) const;
+};
+
+struct CaseRun {
+  LoadCase c;
+  Agreement agreement;
+  Json series;   // per coordinate, per engine, decimated
+};
+
+struct StanceRun {
+  std::vector<CaseRun> runs;
+  Json percents = Json::array();
+  Json target = Json::object();         // per coordinate: the target spline's q'', decimated
+  Json energySeries = Json::object();   // per engine: T and V of the `all` case, decimated
+  bool derived = false;                 // torques by inverse dynamics (else given)
+  // Per coordinate: the torques used (derived: the ABA side's), decimated, per engine's
+  // inverse dynamics; given: the file's and the ABA side's inverse dynamics.
+  Json torqueSeries = Json::object();
+  std::vector<double> torqueMax, torqueMin, torqueMaxAt, torqueMinAt;   // of the torques used
+  // Inverse dynamics of each engine against the ABA side's, per coordinate.
+  std::vector<Worst> idAgree[kEngines];
+  // Derived torques: q'' of forward engine f under the torques of engine t, against the
+  // target, per coordinate: reproduce[f][t][coordinate].
+  std::vector<Worst> reproduce[kEngines][kEngines];
+  // Given torques: their difference from the ABA side's inverse dynamics, relative to
+  // the joint's largest inverse-dynamics torque over stance (filled after the samples).
+  std::vector<double> unbalancedAbs, unbalancedAt, torqueScale;
+  Worst energyT[kEngines], energyV[kEngines];   // vs the ABA, `all` case
+  PowerBalance power;
+};
+
+// Runs every sample. `sr.runs` is filled here (one per load case).
+void runStance(EngineSet& es, const loads::StanceLoads& loads, const Settings& settings, StanceRun& sr);
+
+// The tolerance of a comparison that involves engines a and b (Simbody's is looser).
+double pairTolerance(int a, int b, const Settings& s);
+
+}  // namespace footmbs::verify
