@@ -49,6 +49,9 @@ if(FOOTMBS_FUZZ)
 endif()
 
 footmbs_test(test_verify SOURCES verify/test_verify_default.cpp verify/test_verify_thesis.cpp verify/test_verify_corpus.cpp
-  verify/test_verify_report.cpp
+  verify/test_verify_report.cpp verify/test_verify_real.cpp
   LIBS fmbs_common)
+# Sixty sound feet through the whole verifier: a program of its own so that ctest runs it
+# beside the others.
+footmbs_test(test_verify_sound SOURCES verify/test_verify_sound.cpp LIBS fmbs_common)
 footmbs_test(test_balance SOURCES verify/test_balance.cpp LIBS fmbs_verify fmbs_generator)

@@ -271,13 +271,26 @@ void checkAxes(const Model& m, const Locator& loc, const Settings& s, double tot
     }
     if (j.estimates.size() >= 2) {
       const double deg = j.estimate_angle * 180.0 / M_PI;
+      // What the two least precise estimates' end points allow between them: a short
+      // segment read off a picture points anywhere within a wide cone.
+      std::vector<double> cone;
+      for (const AxisEstimate& e : j.estimates)
+        cone.push_back(e.length > 0 ? std::atan(2 * std::sqrt(3.0) * s.axis_point_precision / e.length) * 180 / M_PI : 0.0);
+      std::sort(cone.rbegin(), cone.rend());
+      const double allowed = std::max(s.axis_disagree_deg, cone[0] + cone[1]);
       if (deg > s.axis_disagree_deg) {
-        Finding f{"axis-estimates-disagree", Severity::Error, j.name, "", "", loc.joint(j, "axis_P"), loc.input()};
+        const bool fault = deg > allowed;
+        Finding f{"axis-estimates-disagree", fault ? Severity::Error : Severity::Warning, j.name, "", "",
+                  loc.joint(j, "axis_P"), loc.input()};
         f.message = "the " + std::to_string(j.estimates.size()) + " estimates averaged into the axis of " + j.name +
-                    " are " + fmt(deg) + " deg apart (allowed " + fmt(s.axis_disagree_deg) + " deg)";
-        f.cause = "one estimate is in another frame, has a sign or component slip, or describes another axis";
-        f.fix = "compare the estimates' sources and re-measure the outlier";
-        f.evidence = {{"angle_deg", deg}};
+                    " are " + fmt(deg) + " deg apart (" +
+                    (fault ? "allowed " + fmt(allowed) + " deg with end points good to " + fmt(s.axis_point_precision) + " m"
+                           : "within the " + fmt(allowed) + " deg their end points' precision allows, but the axis is poorly determined") +
+                    ")";
+        f.cause = fault ? "one estimate is in another frame, has a sign or component slip, or describes another axis"
+                        : "short estimates read off pictures: their directions are uncertain";
+        f.fix = fault ? "compare the estimates' sources and re-measure the outlier" : "measure the axis end points further apart";
+        f.evidence = {{"angle_deg", deg}, {"allowed_deg", allowed}};
         r.findings.push_back(f);
       }
     }

@@ -24,14 +24,18 @@ bool isDynamicConsequence(const std::string& code) {
          code == "torques-disagree" || code == "engine-build-failed";
 }
 
+// A slip in one of a part's own dimensions: what its density, radius of gyration and
+// sites then show.
+bool isPartSlip(const Finding& f) {
+  return f.severity == Severity::Error && ((f.code == "unit-slip" && has(f, "size")) || f.code == "cylinder-length");
+}
+
 bool isDimensional(const Finding& f) {
   return f.code == "segment-density" || f.code == "cylinder-length" || f.code == "site-far-from-body" ||
          f.code == "site-not-plantar" || (f.code == "unit-slip" && has(f, "radius_of_gyration"));
 }
 
-bool isPartSlip(const Finding& f) {
-  return (f.code == "unit-slip" && has(f, "size")) || f.code == "segment-density";
-}
+bool isMassless(const Finding& f) { return f.code == "massless-body" || f.code == "near-massless-body"; }
 
 std::string slug(const Finding& f) {
   for (const std::string* s : {&f.joint, &f.body, &f.load, &f.pointer})
@@ -87,9 +91,15 @@ void groupByRootCause(std::vector<Finding>& fs) {
         parent[i] = find([&](const Finding& g) { return g.code == "singular-hinge-inertia" && g.joint == by; });
       if (parent[i] < 0)
         parent[i] = find([&](const Finding& g) { return errorCode(g, "curve-jump") && g.joint == f.joint; });
+      if (parent[i] < 0 && f.load.find("gravity") != std::string::npos)
+        parent[i] = find([&](const Finding& g) { return errorCode(g, "unit-slip") && has(g, "gravity"); });
     }
-    // Rule 5.
-    if (isDynamicConsequence(f.code) && !singularRoots.empty()) {
+    // Rule 5. Simbody refuses a model with an unphysical inertia or a zero axis outright.
+    if (f.code == "engine-build-failed")
+      parent[i] = find([&](const Finding& g) {
+        return errorCode(g, "inertia-triangle-inequality") || errorCode(g, "negative-inertia") || errorCode(g, "zero-axis");
+      });
+    if (isDynamicConsequence(f.code) && parent[i] < 0 && !singularRoots.empty()) {
       parent[i] = -2;
       multi[i] = singularRoots;
     }
@@ -98,9 +108,15 @@ void groupByRootCause(std::vector<Finding>& fs) {
   for (int i = 0; i < n; ++i) {
     Finding& f = fs[i];
     if (parent[i] != -1 || f.severity != Severity::Error) continue;
-    if (isDimensional(f))
-      parent[i] = find([&](const Finding& g) { return &g != &f && isPartSlip(g) && g.body == f.body && g.severity == Severity::Error &&
-                                                      !(f.code == "segment-density" && g.code == "segment-density"); });
+    // A part slip explains the rest of its body's geometry; a (near-)massless body its
+    // density; a density the remaining geometric findings of its body.
+    if (isDimensional(f) && !isPartSlip(f)) {
+      parent[i] = find([&](const Finding& g) { return &g != &f && isPartSlip(g) && g.body == f.body; });
+      if (parent[i] < 0 && f.code == "segment-density")
+        parent[i] = find([&](const Finding& g) { return isMassless(g) && g.body == f.body; });
+      if (parent[i] < 0 && f.code != "segment-density")
+        parent[i] = find([&](const Finding& g) { return g.code == "segment-density" && g.severity == Severity::Error && g.body == f.body; });
+    }
     if (parent[i] == -1 && !f.pointer.empty())
       for (int k = 0; k < i; ++k)
         if (fs[k].pointer == f.pointer && fs[k].input == f.input && parent[k] == -1 && fs[k].severity == Severity::Error) {
@@ -116,7 +132,14 @@ void groupByRootCause(std::vector<Finding>& fs) {
       if (!multi[i].empty()) parent[i] = -2;
     }
 
-  // Follow each chain to its roots (a finding's parent is never itself; chains are short).
+  // A chain that comes back to itself has no root: its first finding becomes one (the
+  // rules above never make one, but a verdict must never count zero roots for a fault).
+  for (int i = 0; i < n; ++i) {
+    int slow = i, steps = 0;
+    while (parent[slow] >= 0 && steps <= n) slow = parent[slow], ++steps;
+    if (steps > n) parent[i] = -1;
+  }
+  // Follow each chain to its roots.
   const std::function<void(int, std::set<int>&, int)> rootsOf = [&](int i, std::set<int>& out, int depth) {
     if (depth > n) return;
     if (parent[i] == -1) {

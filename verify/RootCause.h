@@ -16,9 +16,11 @@
 //  5. The ill-conditioned mass matrix, the engines' disagreement, the target not being
 //     reproduced, a failed power balance or energy drift follow every singular root
 //     (they are what a singular hinge does to the dynamics); without one they are roots.
-//  6. Findings of one body that a unit slip of that body's part dimensions or mass
-//     explains (a density, a radius of gyration, a cylinder length, a site far from the
-//     body) follow it; so do all findings pointing at the same input field as a root.
+//  6. Findings of one body that a slip in one of that body's part dimensions explains (a
+//     density, a radius of gyration, a site far from the body) follow it; a (near-)
+//     massless body explains its density, a density the rest of its body's geometry;
+//     and all findings pointing at the same input field as a root follow that root.
+//     An implausible acceleration under gravity follows a unit slip in gravity.
 //  7. The foot's mass fraction follows the density roots when there are any.
 //  8. Everything else is a root.
 #include <vector>

@@ -18,6 +18,7 @@ Json Settings::toJson() const {
               {"triangle_rel", triangle_rel},
               {"cond_max", cond_max},
               {"axis_disagree_deg", axis_disagree_deg},
+              {"axis_point_precision", axis_point_precision},
               {"coaxial_angle", coaxial_angle},
               {"coaxial_offset", coaxial_offset},
               {"zero_axis", zero_axis},

@@ -30,7 +30,11 @@ struct Settings {
   double massless_rel = 1e-6;      // body mass below this fraction of the total is near-massless
   double triangle_rel = 1e-9;      // relative slack of the triangle inequality
   double cond_max = 1e10;          // condition number of M above this is a fault
-  double axis_disagree_deg = 30;   // averaged estimates further apart than this are suspect
+  // Averaged axis estimates disagree when they are further apart than their end points'
+  // precision allows: atan(2 sqrt(3) p / L) per estimate of length L, p per coordinate
+  // (a point read off a picture), and never less than axis_disagree_deg.
+  double axis_disagree_deg = 30;
+  double axis_point_precision = 0.005;   // m
   double coaxial_angle = 1e-6;     // rad: two axes closer than this are parallel
   double coaxial_offset = 1e-6;    // m: two parallel axes closer than this are one line
   double zero_axis = 0.5;          // a revolute axis shorter than this (unit vectors are 1) is zero

@@ -227,7 +227,8 @@ public:
     dj.axis_G = avg.axis;
     if (ax.kind == AxisSpec::Kind::Average) {
       for (std::size_t i = 0; i < ax.estimates.size(); ++i)
-        dj.estimates.push_back({ax.estimates[i].source, avg.aligned[i]});
+        dj.estimates.push_back({ax.estimates[i].source, avg.aligned[i],
+                                lines[i].has_ends ? (lines[i].to - lines[i].from).norm() : 0.0});
       dj.estimate_angle = avg.max_angle;
     }
     bool allEnds = true;

@@ -70,6 +70,7 @@ struct Body {
 struct AxisEstimate {
   std::string source;
   Vec3 direction_G = Vec3::Zero();  // unit, after sign alignment
+  double length = 0;                // m, between its end points (0: a bare direction)
 };
 
 struct Joint {

@@ -112,7 +112,11 @@ Json modelToJson(const Model& model) {
     }
     if (!j.estimates.empty()) {
       Json est = Json::array();
-      for (const AxisEstimate& e : j.estimates) est.push_back({{"source", e.source}, {"direction_G", vec(e.direction_G)}});
+      for (const AxisEstimate& e : j.estimates) {
+        Json je = {{"source", e.source}, {"direction_G", vec(e.direction_G)}};
+        if (e.length > 0) je["length"] = e.length;
+        est.push_back(je);
+      }
       jj["estimates"] = est;
       jj["estimate_angle"] = j.estimate_angle;
     }
@@ -252,7 +256,8 @@ Model modelFromJson(const std::string& file, const Json& doc) {
       const JsonCursor est = jj.at("estimates");
       est.array();
       for (std::size_t k = 0; k < est.size(); ++k)
-        j.estimates.push_back({est.at(k).at("source").string(), readVec(est.at(k).at("direction_G"))});
+        j.estimates.push_back({est.at(k).at("source").string(), readVec(est.at(k).at("direction_G")),
+                               est.at(k).has("length") ? est.at(k).at("length").positive() : 0.0});
       j.estimate_angle = optNumber(jj, "estimate_angle", 0);
     }
     j.derived_from = readProvenance(jj);

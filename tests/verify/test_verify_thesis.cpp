@@ -1,9 +1,14 @@
 // The thesis's own tree, with its massless helper segments: the verifier reproduces an
-// explosion of the kind the thesis saw, names its cause, and shows every join mode.
+// explosion of the kind the thesis saw, traces every fault to its two root causes (the
+// two helpers whose motion coincides with the joint they carry), and shows every join
+// mode.
 #include <catch2/catch.hpp>
+#include <limits>
 #include <map>
 #include <set>
 
+#include "generator/common/NumberText.h"
+#include "tests/verify/Prose.h"
 #include "tests/verify/VerifyRun.h"
 
 using namespace footmbs;
@@ -15,10 +20,15 @@ bool isHelper(const std::string& b) {
     if (b == h) return true;
   return false;
 }
+
+const VerifyRun& thesisRun() {
+  static const VerifyRun r = runVerify("anatomy/variants/thesis-2006.json", "thesis", kQuick);
+  return r;
+}
 }  // namespace
 
-TEST_CASE("thesis variant: an explosion orders of magnitude beyond the bound, with its cause named") {
-  const VerifyRun r = runVerify("anatomy/variants/thesis-2006.json", "thesis", kQuick);
+TEST_CASE("thesis variant: an explosion orders of magnitude beyond the bound, traced to two root causes") {
+  const VerifyRun& r = thesisRun();
   INFO(r.cli.out << r.cli.err);
   REQUIRE(r.cli.status == 1);
   const Json& res = r.results;
@@ -28,70 +38,94 @@ TEST_CASE("thesis variant: an explosion orders of magnitude beyond the bound, wi
   const auto implausible = findingsOf(res, "implausible-acceleration");
   REQUIRE(!implausible.empty());
   double worst = 0;
-  for (const Json& f : implausible) {
-    const Json& peak = f["evidence"]["peak_qddot"];
-    worst = std::max(worst, peak.is_number() ? peak.get<double>() : INFINITY);
-  }
+  for (const Json& f : implausible) worst = std::max(worst, numberFromJson(f["evidence"]["peak_qddot"]));
   CHECK(worst > 1e3 * bound);
 
-  // The cause: a singular hinge at a helper joint, relative to the model's inertia scale,
-  // carried by a massless helper body, coaxial with the joint it leads to.
-  const auto singular = findingsOf(res, "singular-hinge-inertia");
-  REQUIRE(!singular.empty());
-  bool helperNamed = false;
-  for (const Json& f : singular) {
+  // The roots: exactly the two helpers that carry nothing but the joint they lead to,
+  // about that joint's own line (TT_TCN carries TCN; 2T_1T carries 1T).
+  std::set<std::string> roots;
+  for (const auto& f : res["findings"])
+    if (f["root_cause"] == true && f["severity"] == "error") roots.insert(f["code"].get<std::string>() + " " + f["joint"].get<std::string>());
+  CHECK(roots == std::set<std::string>{"coaxial-joints 2T_1T", "coaxial-joints TT_TCN"});
+  CHECK(res["verdict"]["root_causes"] == 2);
+  // Every other error follows one or both of them.
+  for (const auto& f : res["findings"]) {
+    if (f["severity"] != "error" || f["root_cause"] == true) continue;
+    INFO(f.dump());
+    REQUIRE(!f["caused_by"].empty());
+    for (const auto& c : f["caused_by"])
+      CHECK((c == "coaxial-joints:2T_1T" || c == "coaxial-joints:TT_TCN"));
+  }
+  // The helpers' hinge inertias are zero up to rounding: a coaxial pair has one degree
+  // of freedom, so in exact arithmetic D = 0; in floating point D / scale stays within a
+  // few thousand eps of it.
+  for (const Json& f : findingsOf(res, "singular-hinge-inertia")) {
     INFO(f.dump());
     CHECK(!f["pointer"].get<std::string>().empty());
-    if (!f["evidence"].contains("root_cause")) {
+    if (!f["evidence"].contains("own_fault")) {
       // A victim: its D is not finite because a descendant's is zero; it says which.
       bool names = false;
       for (auto it = f["evidence"].begin(); it != f["evidence"].end(); ++it)
-        if (it.key().rfind("caused_by_", 0) == 0) names = true;
+        if (it.key() == "caused_by_TT_TCN" || it.key() == "caused_by_2T_1T") names = true;
       CHECK(names);
       continue;
     }
-    CHECK(f["evidence"]["ratio"].get<double>() < 1e-9);
-    if (isHelper(f["body"]) && f["cause"].get<std::string>().find("coaxial") != std::string::npos) helperNamed = true;
+    CHECK(isHelper(f["joint"]));
+    CHECK(numberFromJson(f["evidence"]["ratio"]) < 1e3 * std::numeric_limits<double>::epsilon());
+    CHECK(f["cause"].get<std::string>().find("coaxial") != std::string::npos);
   }
-  CHECK(helperNamed);
-  // Each implausible acceleration is explained by one of them, with the load that drives it.
+  // Each implausible acceleration is explained by the helper nearest its joint, and the
+  // loads that drive it include gravity alone, which a sound foot holds at a few hundred
+  // rad/s^2.
   for (const Json& f : implausible) {
     INFO(f.dump());
-    CHECK(isHelper(f["body"]));
-    CHECK(!f["load"].get<std::string>().empty());
-    CHECK(!f["fix"].get<std::string>().empty());
+    CHECK((f["body"] == "TT_TCN" || f["body"] == "2T_1T"));
+    CHECK(f["load"].get<std::string>().find("gravity") != std::string::npos);
   }
-  // The verdict says it in words.
+  CHECK(res["stance"]["cases"]["gravity"]["joints"]["TCN"]["max_abs_qddot"]["aba"].is_string());   // NaN: not finite
+  // The verdict says it in words, and counts roots, not findings.
   const std::string verdict = res["verdict"]["text"];
-  CHECK(verdict.find("singular-hinge-inertia") != std::string::npos);
+  CHECK(verdict.find("2 root causes explain all") != std::string::npos);
   CHECK(verdict.find("coaxial") != std::string::npos);
+  CHECK(verdict.find("TT_TCN") != std::string::npos);
+  CHECK(verdict.find("2T_1T") != std::string::npos);
+  checkProse(res);
 }
 
-TEST_CASE("thesis variant: every way of joining the helpers is examined, and only welding is sound") {
-  const VerifyRun r = runVerify("anatomy/variants/thesis-2006.json", "thesis-modes", kQuick);
+TEST_CASE("thesis variant: every way of joining the helpers is examined; welding and own axes are sound") {
+  const VerifyRun& r = thesisRun();
   REQUIRE(r.results.contains("helper_join_modes"));
   std::map<std::string, Json> modes;
   for (const auto& m : r.results["helper_join_modes"]) modes[m["mode"]] = m;
   REQUIRE(modes.size() == 4);
   auto codes = [](const Json& m) {
-    std::set<std::string> c;
+    std::multiset<std::string> c;
     for (const auto& f : m["faults"]) c.insert(f["code"]);
     return c;
   };
+  for (auto& [name, m] : modes) CHECK(m["ran"] == true);
   // Welded helpers fuse mechanically: the foot is the default foot, no fault, plausible q''.
-  CHECK(codes(modes["weld"]).count("singular-hinge-inertia") == 0);
+  CHECK(codes(modes["weld"]).empty());
   CHECK(modes["weld"]["engines_agree"] == true);
   CHECK(modes["weld"]["max_abs_qddot"].get<double>() < 1e4);
-  // Coaxial helpers: D vanishes up to rounding at the helper joints.
-  CHECK(codes(modes["coaxial"]).count("singular-hinge-inertia") == 1);
-  CHECK(codes(modes["coaxial"]).count("coaxial-joints") == 1);
+  // The verifier keeps the welded helpers as bodies of their own (nothing turns them).
+  CHECK(modes["weld"]["bodies"] == 14);
+  // Own axes: the helpers turn about lateral axes of their own. Massless connectors
+  // whose subtrees have mass are legitimate degrees of freedom the anatomy does not
+  // have: no error, the engines agree, and each of the 13 revolutes has a hinge inertia
+  // well above the singular limit.
+  CHECK(codes(modes["own-axis"]).empty());
+  CHECK(modes["own-axis"]["engines_agree"] == true);
+  REQUIRE(modes["own-axis"]["hinge_inertia"].size() == 13);
+  for (const auto& h : modes["own-axis"]["hinge_inertia"]) CHECK(numberFromJson(h["ratio"]) > 1e-6);
+  // Coaxial helpers: D vanishes up to rounding at the two helpers that carry only the
+  // joint they lead to.
+  CHECK(codes(modes["coaxial"]).count("coaxial-joints") == 2);
+  CHECK(codes(modes["coaxial"]).count("singular-hinge-inertia") >= 2);
   // A zero axis: no motion subspace at all; Simbody cannot even be built.
-  CHECK(codes(modes["zero-axis"]).count("zero-axis") == 1);
+  CHECK(codes(modes["zero-axis"]).count("zero-axis") == 5);
   CHECK(modes["zero-axis"]["simbody_built"] == false);
-  // Own axes: the helpers' own revolutes carry massless bodies whose subtrees do have
-  // mass, so they are legitimate degrees of freedom the anatomy does not have; the
-  // report shows their hinge inertias.
-  CHECK(modes["own-axis"]["hinge_inertia"].size() == 13);
+  CHECK_FALSE(modes["zero-axis"].contains("engines_agree"));
 }
 
 TEST_CASE("thesis variant: faults, join modes and report are the same on one thread as on several") {

@@ -1,0 +1,57 @@
+// Real gait data: subject01's three right stances (../shared/data), imported onto the
+// default foot and verified with derived torques, exit 0, with ankle moments of the size
+// gait studies publish and no jump at any stance edge.
+#include <catch2/catch.hpp>
+
+#include <cstdlib>
+#include <filesystem>
+
+#include "generator/common/NumberText.h"
+#include "tests/verify/Prose.h"
+#include "tests/verify/VerifyRun.h"
+
+using namespace footmbs;
+using namespace footmbs::test;
+
+TEST_CASE("real gait: each of subject01's three stances verifies clean on the default foot") {
+  const std::string data = sharedPath("data/opensim-subject01");
+  if (!std::filesystem::exists(data + "/subject01_walk1_grf.mot")) {
+    if (std::getenv("FOOTMBS_NO_SHARED_DATA")) return;
+    FAIL(data << " is missing (set FOOTMBS_NO_SHARED_DATA=1 where it is absent by design)");
+  }
+  const std::string dir = scratchDir("real-gait");
+  for (int stance = 1; stance <= 3; ++stance) {
+    INFO("stance " << stance);
+    const std::string loads = dir + "/stance" + std::to_string(stance) + ".json";
+    const CliRun imp = runCli("loads import-mot " + shellQuote(data + "/subject01_walk1_ik.mot") + " " +
+                                  shellQuote(data + "/subject01_walk1_grf.mot") + " --stance " + std::to_string(stance) +
+                                  " -o " + shellQuote(loads),
+                              "real-import-" + std::to_string(stance));
+    INFO(imp.out << imp.err);
+    REQUIRE(imp.status == 0);
+    const VerifyRun r = runVerify("anatomy/scott-winter-1993.json", "real-" + std::to_string(stance),
+                                  "--loads " + shellQuote(loads));
+    INFO(r.cli.out << r.cli.err);
+    CHECK(r.cli.status == 0);
+    for (const auto& f : r.results["findings"]) {
+      INFO(f.dump());
+      CHECK(f["severity"] != "error");
+      CHECK(f["code"] != "curve-jump");
+    }
+    checkProse(r.results);
+    CHECK(smallestMargin(r.results) > 10);
+    // The derived ankle moment: 1.2-1.6 N m/kg plantarflexor late in stance in normal
+    // walking (Winter 2009, ch. 5); the body mass is the data's own (72.8 kg).
+    const Json& t = r.results["stance"]["torques"];
+    REQUIRE(t.contains("body_mass"));
+    CHECK(t["body_mass_from"] == "loads");
+    CHECK_THAT(numberFromJson(t["body_mass"]), Catch::Matchers::WithinAbs(72.8, 0.3));
+    const double perKg = -numberFromJson(t["peaks"]["TC"]["min"]) / numberFromJson(t["body_mass"]);
+    INFO("TC peak " << perKg << " N m/kg");
+    CHECK(perKg > 1.2);
+    CHECK(perKg < 1.6);
+    const std::string md = slurp(r.dir + "/report.md");
+    CHECK(md.find("## Joint torques") != std::string::npos);
+    CHECK(md.find("max τ (N m/kg)") != std::string::npos);
+  }
+}
