@@ -15,7 +15,7 @@ TEST_CASE("estimates whose signs disagree are aligned, not cancelled") {
   const AxisAverage r = averageAxes({a, b}, Vec3(0, 1, 0));
   REQUIRE(r.problem.empty());
   CHECK(r.flipped == std::vector<bool>{false, true});
-  CHECK(r.axis.norm() == Approx(1.0));
+  CHECK(r.axis.norm() == Approx(1.0).epsilon(1e-14));
   CHECK(r.axis.y() > 0.99);   // a naive sum would nearly vanish
   const Vec3 expected = (a + (-b).normalized()).normalized();
   CHECK((r.axis - expected).norm() < 1e-15);

@@ -166,7 +166,7 @@ TEST_CASE("joint axes follow the documented sign conventions and average two est
   const Model& m = defaultModel();
   // TC positive = dorsiflexion: about +y (lateral) a forward point moves up (-z).
   const Joint& tc = joint(m, "TC");
-  CHECK(tc.axis_P.norm() == Approx(1.0));
+  CHECK(tc.axis_P.norm() == Approx(1.0).epsilon(1e-14));
   CHECK(tc.axis_P.cross(Vec3::UnitX()).z() < 0);
   REQUIRE(tc.estimates.size() == 2);
   const double angle = tc.estimate_angle * 180 / M_PI;
@@ -314,7 +314,7 @@ TEST_CASE("a free base, joint damping and raw tissue parameters compile with uni
   const Model m = compileAnatomy("free.json", doc);
   CHECK(m.joints[0].type == JointType::Free);
   CHECK(m.nq == 7 + 2);
-  CHECK(m.bodies[0].mass == Approx(0.5));
+  CHECK(m.bodies[0].mass == Approx(0.5).epsilon(1e-14));
   CHECK(m.joints[1].stiffness == 2.0);
   CHECK(m.joints[1].damping == 0.05);
   CHECK(m.sites[0].j == 1000);

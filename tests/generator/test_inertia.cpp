@@ -68,9 +68,9 @@ TEST_CASE("cuboid inertia matches the closed form and the thesis's talus") {
   CHECK(I(2, 2) == Approx(0.132 * (0.055 * 0.055 + 0.040 * 0.040) / 12).epsilon(1e-15));
   CHECK(I(0, 1) == 0.0);
   // NOTES.md's hand check: 0.2886 / 0.4454 / 0.5088 kg cm^2.
-  CHECK(I(0, 0) * 1e4 == Approx(0.2886).margin(5e-5));
-  CHECK(I(1, 1) * 1e4 == Approx(0.4454).margin(5e-5));
-  CHECK(I(2, 2) * 1e4 == Approx(0.5088).margin(5e-5));
+  CHECK(I(0, 0) * 1e4 == Approx(0.2886).epsilon(0).margin(5e-5));
+  CHECK(I(1, 1) * 1e4 == Approx(0.4454).epsilon(0).margin(5e-5));
+  CHECK(I(2, 2) * 1e4 == Approx(0.5088).epsilon(0).margin(5e-5));
 }
 
 TEST_CASE("hollow cylinder inertia matches the closed form and limits") {
@@ -80,8 +80,8 @@ TEST_CASE("hollow cylinder inertia matches the closed form and limits") {
   CHECK(I(1, 1) == Approx(m * (3 * (ro * ro + ri * ri) + L * L) / 12).epsilon(1e-15));
   CHECK(I(2, 2) == I(1, 1));
   // NOTES.md: metatarsal 2 + toe 2 gives 0.091 and 0.358 kg cm^2.
-  CHECK(I(0, 0) * 1e4 == Approx(0.0914).margin(5e-5));
-  CHECK(I(1, 1) * 1e4 == Approx(0.3580).margin(5e-5));
+  CHECK(I(0, 0) * 1e4 == Approx(0.0914).epsilon(0).margin(5e-5));
+  CHECK(I(1, 1) * 1e4 == Approx(0.3580).epsilon(0).margin(5e-5));
   // A tube is a solid cylinder minus the bore, each with its own mass (density equal).
   const double rho = m / (M_PI * (ro * ro - ri * ri) * L);
   const double mo = rho * M_PI * ro * ro * L, mi = rho * M_PI * ri * ri * L;
@@ -89,8 +89,8 @@ TEST_CASE("hollow cylinder inertia matches the closed form and limits") {
   CHECK((solidOuter - solidInner - I).norm() <= 1e-12 * I.norm());
   // Solid rod limits: m r^2 / 2 axial, m (3 r^2 + L^2) / 12 transverse.
   const Mat3 rod = hollowCylinderInertia(2.0, 0.1, 0.0, 1.0);
-  CHECK(rod(0, 0) == Approx(0.01));
-  CHECK(rod(1, 1) == Approx((3 * 0.01 + 1.0) / 6));
+  CHECK(rod(0, 0) == Approx(0.01).epsilon(1e-14));
+  CHECK(rod(1, 1) == Approx((3 * 0.01 + 1.0) / 6).epsilon(1e-14));
 }
 
 TEST_CASE("Monte-Carlo integration of a cuboid agrees with the formula within 4 standard errors") {
@@ -139,12 +139,12 @@ TEST_CASE("a rotated part keeps its trace and eigenvalues") {
 TEST_CASE("axis rotations follow the right-hand rule and compose in list order") {
   // +20 deg about G's y lifts the front of a cuboid (z is down): x -> (cos, 0, -sin).
   const Vec3 x = axisRotation('y', 20 * M_PI / 180) * Vec3::UnitX();
-  CHECK(x.z() == Approx(-std::sin(20 * M_PI / 180)));
+  CHECK(x.z() == Approx(-std::sin(20 * M_PI / 180)).epsilon(1e-14));
   const Vec3 y = axisRotation('z', M_PI / 2) * Vec3::UnitX();
   CHECK((y - Vec3::UnitY()).norm() < 1e-15);
   const Mat3 R = frameWithXAxis(Vec3(1, 2, -0.5).normalized());
   CHECK((R.transpose() * R - Mat3::Identity()).norm() < 1e-15);
-  CHECK(R.determinant() == Approx(1.0));
+  CHECK(R.determinant() == Approx(1.0).epsilon(1e-14));
   CHECK((R.col(0) - Vec3(1, 2, -0.5).normalized()).norm() < 1e-15);
   CHECK(std::abs(R.col(1).z()) < 1e-15);   // y horizontal
 }
@@ -157,13 +157,13 @@ TEST_CASE("combining parts applies the full-tensor parallel-axis theorem") {
   CHECK(c.mass == 2.0);
   CHECK(c.p_BoBcm_B.norm() == 0.0);
   CHECK(c.I_Bcm_B(0, 0) == 0.0);
-  CHECK(c.I_Bcm_B(1, 1) == Approx(2 * d * d));
-  CHECK(c.I_Bcm_B(2, 2) == Approx(2 * d * d));
+  CHECK(c.I_Bcm_B(1, 1) == Approx(2 * d * d).epsilon(1e-14));
+  CHECK(c.I_Bcm_B(2, 2) == Approx(2 * d * d).epsilon(1e-14));
   // Off-diagonal: masses at (1,1,0) and (-1,-1,0) give I_xy = -sum m x y = -2.
   pieces = {{1.0, Vec3(1, 1, 0), Mat3::Zero()}, {1.0, Vec3(-1, -1, 0), Mat3::Zero()}};
   c = combine(pieces);
-  CHECK(c.I_Bcm_B(0, 1) == Approx(-2.0));
-  CHECK(c.I_Bcm_B(2, 2) == Approx(4.0));
+  CHECK(c.I_Bcm_B(0, 1) == Approx(-2.0).epsilon(1e-14));
+  CHECK(c.I_Bcm_B(2, 2) == Approx(4.0).epsilon(1e-14));
   // The COM shift: a part's own inertia adds unchanged, the Steiner term on top.
   const Mat3 own = cuboidInertia(0.5, 0.1, 0.05, 0.02);
   pieces = {{0.5, Vec3(0.3, 0, 0), own}};

@@ -23,7 +23,7 @@ TEST_CASE("zero policy on a curve ending at a non-zero value is a jump at that p
   CHECK(value->quantity == "angle");
   CHECK(value->curve_pointer == "/joints/MP/angle");
   CHECK(value->percent == 93);
-  CHECK(value->size == Approx(-15 * M_PI / 180));  // from 15 deg down to 0
+  CHECK(value->size == Approx(-15 * M_PI / 180).epsilon(1e-14));  // from 15 deg down to 0
   CHECK(value->unit == "rad");
   CHECK_FALSE(value->at_stance_boundary);
   // Kinks: the left edge has value 0 but non-zero slope and curvature; the right edge
@@ -33,19 +33,19 @@ TEST_CASE("zero policy on a curve ending at a non-zero value is a jump at that p
   for (const auto& j : jumps)
     if (j.derivative_only && j.percent == 20 && j.derivative_order == 1) {
       leftSlope = true;
-      CHECK(j.size == Approx(s.d1(20) * 100 / 0.8));
+      CHECK(j.size == Approx(s.d1(20) * 100 / 0.8).epsilon(1e-14));
       CHECK(j.unit == "rad/s");
     }
   CHECK(leftSlope);
   // The sample just past the edge drops to 0 (the jump is real under this policy).
-  CHECK(sample(L, 93).q.at("MP") == Approx(15 * M_PI / 180));
+  CHECK(sample(L, 93).q.at("MP") == Approx(15 * M_PI / 180).epsilon(1e-14));
   CHECK(sample(L, 93.0001).q.at("MP") == 0);
 }
 
 TEST_CASE("hold policy makes no value jump; error policy refuses to sample outside", "[jumps]") {
   const auto H = readLoadsText("h.json", mpLoadsText("hold", {20, 40, 60, 80, 93}, {0, 2, 6, 11, 15}));
   for (const auto& j : H.jumps()) CHECK(j.derivative_only);
-  CHECK(sample(H, 99).q.at("MP") == Approx(15 * M_PI / 180));
+  CHECK(sample(H, 99).q.at("MP") == Approx(15 * M_PI / 180).epsilon(1e-14));
   CHECK(sample(H, 99).qdot.at("MP") == 0);
   CHECK(sample(H, 5).q.at("MP") == 0);
 
@@ -78,10 +78,10 @@ TEST_CASE("sample: q, qdot, qddot from the spline with d/dt = (100 / duration) d
   const auto L = readLoadsText("c.json", mpLoadsText("hold", pct, deg, T));
   const double p = 37, k = 100 / T, r = M_PI / 180;
   const auto s = sample(L, p);
-  CHECK(s.time_s == Approx(0.37 * T));
-  CHECK(s.q.at("MP") == Approx(a(p) * r));
-  CHECK(s.qdot.at("MP") == Approx((0.1 - 0.008 * p + 9e-5 * p * p) * r * k));
-  CHECK(s.qddot.at("MP") == Approx((-0.008 + 1.8e-4 * p) * r * k * k));
+  CHECK(s.time_s == Approx(0.37 * T).epsilon(1e-14));
+  CHECK(s.q.at("MP") == Approx(a(p) * r).epsilon(1e-12));
+  CHECK(s.qdot.at("MP") == Approx((0.1 - 0.008 * p + 9e-5 * p * p) * r * k).epsilon(1e-12));
+  CHECK(s.qddot.at("MP") == Approx((-0.008 + 1.8e-4 * p) * r * k * k).epsilon(1e-12));
   CHECK(s.base_force_G.isZero());
   CHECK_THROWS_AS(sample(L, NAN), std::invalid_argument);
 }

@@ -55,7 +55,7 @@ TEST_CASE("spline interpolates its support points exactly", "[spline]") {
       std::vector<double> x, y;
       randomData(n, x, y, 7u + n);
       const CubicSpline s(x, y, end);
-      for (int i = 0; i < n; ++i) REQUIRE(s.value(x[i]) == Approx(y[i]).margin(1e-12));
+      for (int i = 0; i < n; ++i) REQUIRE(s.value(x[i]) == Approx(y[i]).epsilon(0).margin(1e-12));
     }
   }
 }
@@ -68,18 +68,18 @@ TEST_CASE("spline is C2 at every knot: value, first and second derivative contin
     for (std::size_t i = 1; i + 1 < x.size(); ++i) {
       const auto L = s.evalPiece(i - 1, x[i]), R = s.evalPiece(i, x[i]);
       // Scales: values are O(5), slopes O(5 / h), curvatures O(5 / h^2) with h ~ 1.7.
-      CHECK(L.value == Approx(R.value).margin(1e-11));
-      CHECK(L.d1 == Approx(R.d1).margin(1e-10));
-      CHECK(L.d2 == Approx(R.d2).margin(1e-9));
+      CHECK(L.value == Approx(R.value).epsilon(0).margin(1e-11));
+      CHECK(L.d1 == Approx(R.d1).epsilon(0).margin(1e-10));
+      CHECK(L.d2 == Approx(R.d2).epsilon(0).margin(1e-9));
     }
     if (end == EndCondition::NotAKnot) {
       // The not-a-knot condition: no jump of the third derivative at x_1 and x_{n-2}.
       const double h = 1e-9;
-      CHECK(s.d3(x[1] - h) == Approx(s.d3(x[1] + h)).margin(1e-8));
-      CHECK(s.d3(x[x.size() - 2] - h) == Approx(s.d3(x[x.size() - 2] + h)).margin(1e-8));
+      CHECK(s.d3(x[1] - h) == Approx(s.d3(x[1] + h)).epsilon(0).margin(1e-8));
+      CHECK(s.d3(x[x.size() - 2] - h) == Approx(s.d3(x[x.size() - 2] + h)).epsilon(0).margin(1e-8));
     } else {
-      CHECK(s.d2(x.front()) == Approx(0).margin(1e-10));
-      CHECK(s.d2(x.back()) == Approx(0).margin(1e-10));
+      CHECK(s.d2(x.front()) == Approx(0).epsilon(0).margin(1e-10));
+      CHECK(s.d2(x.back()) == Approx(0).epsilon(0).margin(1e-10));
     }
   }
 }
@@ -93,17 +93,17 @@ TEST_CASE("not-a-knot spline reproduces cubics; 3 points give the parabola, 2 th
   for (std::size_t i = 0; i < x.size(); ++i) y[i] = p(x[i]);
   const CubicSpline s(x, y);
   for (double xx = 0; xx <= 100; xx += 0.37) {
-    CHECK(s.value(xx) == Approx(p(xx)).margin(1e-10));
-    CHECK(s.d1(xx) == Approx(dp(xx)).margin(1e-11));
-    CHECK(s.d2(xx) == Approx(ddp(xx)).margin(1e-11));
+    CHECK(s.value(xx) == Approx(p(xx)).epsilon(0).margin(1e-10));
+    CHECK(s.d1(xx) == Approx(dp(xx)).epsilon(0).margin(1e-11));
+    CHECK(s.d2(xx) == Approx(ddp(xx)).epsilon(0).margin(1e-11));
   }
   const CubicSpline par({0, 30, 100}, {1, 4, -2});
   // The parabola through (0,1), (30,4), (100,-2): y = 1 + b x + c x^2.
   const double c = ((-2.0 - 1) / 100 - (4.0 - 1) / 30) / 70, b = (4.0 - 1) / 30 - c * 30;
-  for (double xx : {5.0, 50.0, 90.0}) CHECK(par.value(xx) == Approx(1 + b * xx + c * xx * xx).margin(1e-12));
+  for (double xx : {5.0, 50.0, 90.0}) CHECK(par.value(xx) == Approx(1 + b * xx + c * xx * xx).epsilon(0).margin(1e-12));
   const CubicSpline line({10, 20}, {1, 3});
-  CHECK(line.value(15) == Approx(2));
-  CHECK(line.d2(12) == Approx(0).margin(1e-15));
+  CHECK(line.value(15) == Approx(2).epsilon(0).margin(1e-15));
+  CHECK(line.d2(12) == Approx(0).epsilon(0).margin(1e-15));
 }
 
 TEST_CASE("not-a-knot converges as O(h^4) in value, O(h^3) in slope, O(h^2) in curvature on sin", "[spline]") {
@@ -122,9 +122,9 @@ TEST_CASE("not-a-knot converges as O(h^4) in value, O(h^3) in slope, O(h^2) in c
     CHECK(o1 > 2.8);
     CHECK(o2 > 1.8);
   }
-  CHECK(ov == Approx(4).margin(0.1));
-  CHECK(o1 == Approx(3).margin(0.1));
-  CHECK(o2 == Approx(2).margin(0.1));
+  CHECK(ov == Approx(4).epsilon(0).margin(0.1));
+  CHECK(o1 == Approx(3).epsilon(0).margin(0.1));
+  CHECK(o2 == Approx(2).epsilon(0).margin(0.1));
   CHECK(e.back().value < 1e-9);
 }
 

@@ -81,18 +81,18 @@ TEST_CASE("default model: the model report renders, links only existing well-for
   for (std::size_t b = 0; b < m.bodies.size(); ++b) {
     const auto& row = bodies.rows[b];
     CHECK(row[0] == m.bodies[b].name);
-    CHECK(std::stod(row[cMass]) == Approx(m.bodies[b].mass).margin(0.5e-4));
+    CHECK(std::stod(row[cMass]) == Approx(m.bodies[b].mass).epsilon(0).margin(0.5e-4));
     total += std::stod(row[cMass]);
-    if (row[cPub] != "—") CHECK(std::stod(row[cDm]) == Approx(std::stod(row[cMass]) - std::stod(row[cPub])).margin(1.5e-4));
+    if (row[cPub] != "—") CHECK(std::stod(row[cDm]) == Approx(std::stod(row[cMass]) - std::stod(row[cPub])).epsilon(0).margin(1.5e-4));
   }
-  CHECK(total == Approx(m.bodies.size() ? [&] { double t = 0; for (const Body& b : m.bodies) t += b.mass; return t; }() : 0).margin(0.0005));
+  CHECK(total == Approx(m.bodies.size() ? [&] { double t = 0; for (const Body& b : m.bodies) t += b.mass; return t; }() : 0).epsilon(0).margin(0.0005));
   // The talus is one cuboid, 5.5 × 4.0 × 3.2 cm, 0.132 kg: the thesis's 0.288/0.445/0.509
   // to the 0.001 the thesis's truncation allows.
   const auto row = bodies.rows[m.bodyIndex("talus")];
   const auto I = numbersIn(row[cI]), P = numbersIn(row[cPubI]);
   REQUIRE(I.size() == 3);
   REQUIRE(P.size() == 3);
-  for (int k = 0; k < 3; ++k) CHECK(I[k] == Approx(P[k]).margin(0.001));
+  for (int k = 0; k < 3; ++k) CHECK(I[k] == Approx(P[k]).epsilon(0).margin(0.001));
 }
 
 TEST_CASE("default model: footmbs diff after one edited cuboid names exactly that segment and quantities") {
@@ -126,8 +126,8 @@ TEST_CASE("default model: footmbs diff after one edited cuboid names exactly tha
   const Part& cub = oldM.bodies[oldM.bodyIndex("talus")].parts[0];
   for (const auto& row : tables[0].rows) {
     if (row[2] == "size L, W, H (mm)") {
-      CHECK(numbersIn(row[4])[0] == Approx(cub.size.x() * 1e3 + 5).margin(0.005));
-      CHECK(numbersIn(row[5])[0] == Approx(5.0).margin(0.005));
+      CHECK(numbersIn(row[4])[0] == Approx(cub.size.x() * 1e3 + 5).epsilon(0).margin(0.005));
+      CHECK(numbersIn(row[5])[0] == Approx(5.0).epsilon(0).margin(0.005));
     }
     if (row[0] == "body") {
       // New principal moments from the cuboid formula with the longer length.
@@ -136,7 +136,7 @@ TEST_CASE("default model: footmbs diff after one edited cuboid names exactly tha
       std::sort(want.begin(), want.end());
       const auto got = numbersIn(row[4]);
       REQUIRE(got.size() == 3);
-      for (int k = 0; k < 3; ++k) CHECK(got[k] == Approx(want[k]).margin(0.0005));
+      for (int k = 0; k < 3; ++k) CHECK(got[k] == Approx(want[k]).epsilon(0).margin(0.0005));
     }
   }
 }

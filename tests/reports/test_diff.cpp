@@ -79,8 +79,8 @@ TEST_CASE("diff after one cuboid edit names that segment and the quantities that
     if (r[0] == "body") {
       const auto v = numbersIn(r[4]);
       REQUIRE(v.size() == 3);
-      CHECK(v[0] == Approx(I(0, 0)).margin(0.0005));
-      CHECK(v[2] == Approx(I(1, 1)).margin(0.0005));
+      CHECK(v[0] == Approx(I(0, 0)).epsilon(0).margin(0.0005));
+      CHECK(v[2] == Approx(I(1, 1)).epsilon(0).margin(0.0005));
     }
 }
 

@@ -64,7 +64,7 @@ TEST_CASE("drawing: well-formed, deterministic, one scale") {
   const double s = std::stod(root.at("data-px-per-m"));
   CHECK(s > 0);
   const Attrs bar = only(elements(svg, "line", "class=\"scale-bar\""));
-  CHECK(std::stod(bar.at("x2")) - std::stod(bar.at("x1")) == Approx(s * std::stod(bar.at("data-length-m"))).margin(0.011));
+  CHECK(std::stod(bar.at("x2")) - std::stod(bar.at("x1")) == Approx(s * std::stod(bar.at("data-length-m"))).epsilon(0).margin(0.011));
 }
 
 TEST_CASE("drawing: joint points, sites and centres of mass sit where the model puts them") {
@@ -78,8 +78,8 @@ TEST_CASE("drawing: joint points, sites and centres of mass sit where the model 
     const Pt ref = circleAt(svg, "joint-point", view, "TC");
     const auto check = [&](const Pt& got, const Vec3& p_G) {
       const Pt want = project(p_G, view, s);
-      CHECK(got.x - ref.x == Approx(want.x).margin(0.011));
-      CHECK(got.y - ref.y == Approx(want.y).margin(0.011));
+      CHECK(got.x - ref.x == Approx(want.x).epsilon(0).margin(0.011));
+      CHECK(got.y - ref.y == Approx(want.y).epsilon(0).margin(0.011));
     };
     for (const Joint& j : m.joints) check(circleAt(svg, "joint-point", view, j.name), o[j.child]);
     for (const ContactSite& st : m.sites) check(siteAt(svg, view, st.name), o[st.body] + st.p_BoS_B);
@@ -113,10 +113,10 @@ TEST_CASE("drawing: parts drawn as their cuboids and cylinders, at size") {
     }
     return Pt{x1 - x0, y1 - y0};
   };
-  CHECK(span("lateral").x == Approx(0.060 * s).margin(0.011));
-  CHECK(span("lateral").y == Approx(0.020 * s).margin(0.011));
-  CHECK(span("top").y == Approx(0.025 * s).margin(0.011));
-  CHECK(span("front").x == Approx(0.025 * s).margin(0.011));
+  CHECK(span("lateral").x == Approx(0.060 * s).epsilon(0).margin(0.011));
+  CHECK(span("lateral").y == Approx(0.020 * s).epsilon(0).margin(0.011));
+  CHECK(span("top").y == Approx(0.025 * s).epsilon(0).margin(0.011));
+  CHECK(span("front").x == Approx(0.025 * s).epsilon(0).margin(0.011));
   // The cylinder's end circles have the outer radius: a circle seen end-on (front
   // view) spans 2 r_o.
   double lo = 1e9, hi = -1e9;
@@ -124,7 +124,7 @@ TEST_CASE("drawing: parts drawn as their cuboids and cylinders, at size") {
     const auto n = numbersIn(a.at("points"));
     for (std::size_t i = 0; i < n.size(); i += 2) lo = std::min(lo, n[i]), hi = std::max(hi, n[i]);
   }
-  CHECK(hi - lo == Approx(2 * 0.0173 * s).margin(0.02));
+  CHECK(hi - lo == Approx(2 * 0.0173 * s).epsilon(0).margin(0.02));
 }
 
 TEST_CASE("drawing: joint axes as arrows along the axis; end-on and zero axes marked") {
@@ -140,8 +140,8 @@ TEST_CASE("drawing: joint axes as arrows along the axis; end-on and zero axes ma
   const auto head = numbersIn(mt[2]);  // the first vertex is the arrow's tip
   const Vec3 u = Vec3(1, 0.5, -0.8).normalized();
   const Pt tail{std::stod(line.at("x1")), std::stod(line.at("y1"))};
-  CHECK(head[0] - tail.x == Approx(s * opt.axis_length * u.x()).margin(0.011));
-  CHECK(head[1] - tail.y == Approx(s * opt.axis_length * u.z()).margin(0.011));
+  CHECK(head[0] - tail.x == Approx(s * opt.axis_length * u.x()).epsilon(0).margin(0.011));
+  CHECK(head[1] - tail.y == Approx(s * opt.axis_length * u.z()).epsilon(0).margin(0.011));
   // TC (along +z, down) is seen end-on from above and points away from that viewer; 1T
   // (along +y, lateral) points at the viewer of the lateral view.
   CHECK(elements(svg, "g", "class=\"axis\" data-view=\"top\" data-name=\"TC\" data-sight=\"away\"").size() == 1);

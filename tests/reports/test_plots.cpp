@@ -56,10 +56,10 @@ TEST_CASE("line plot: markers sit where the data put them, on one shared linear 
   const double sx = (aba[5].x - aba[0].x) / (X[5] - X[0]), sy = (aba[5].y - aba[0].y) / (A[5] - A[0]);
   CHECK(sy < 0);  // larger values higher on the page
   for (std::size_t i = 0; i < X.size(); ++i) {
-    CHECK(aba[i].x == Approx(aba[0].x + sx * (X[i] - X[0])).margin(0.02));
-    CHECK(aba[i].y == Approx(aba[0].y + sy * (A[i] - A[0])).margin(0.02));
-    CHECK(sb[i].x == Approx(aba[0].x + sx * (X[i] - X[0])).margin(0.02));
-    CHECK(sb[i].y == Approx(aba[0].y + sy * (spec.series[1].y[i] - A[0])).margin(0.02));
+    CHECK(aba[i].x == Approx(aba[0].x + sx * (X[i] - X[0])).epsilon(0).margin(0.02));
+    CHECK(aba[i].y == Approx(aba[0].y + sy * (A[i] - A[0])).epsilon(0).margin(0.02));
+    CHECK(sb[i].x == Approx(aba[0].x + sx * (X[i] - X[0])).epsilon(0).margin(0.02));
+    CHECK(sb[i].y == Approx(aba[0].y + sy * (spec.series[1].y[i] - A[0])).epsilon(0).margin(0.02));
   }
 }
 
@@ -123,7 +123,7 @@ TEST_CASE("hinge inertia bars: heights are log10 of the values; zero is marked, 
     CHECK(boxes[i].bottom == boxes[0].bottom);
     CHECK(boxes[i].bottom - boxes[i].top > 0.5 * perDecade);
   }
-  CHECK(boxes[2].top - boxes[1].top == Approx(perDecade * (std::log10(drawn[1]) - std::log10(drawn[2]))).margin(0.03));
+  CHECK(boxes[2].top - boxes[1].top == Approx(perDecade * (std::log10(drawn[1]) - std::log10(drawn[2]))).epsilon(0).margin(0.03));
   // The value labels are printed with the bars.
   CHECK(svg.find("<text>1e-17</text>") != std::string::npos);
   CHECK(svg.find("<text>0</text>") != std::string::npos);

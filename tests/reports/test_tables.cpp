@@ -69,10 +69,10 @@ TEST_CASE("body table: masses, centres and principal inertias read back equal th
   for (std::size_t b = 0; b < m.bodies.size(); ++b) {
     const Body& body = m.bodies[b];
     CHECK(t.rows[b][0] == body.name);
-    CHECK(std::stod(t.rows[b][cMass]) == Approx(body.mass).margin(0.5e-4));
+    CHECK(std::stod(t.rows[b][cMass]) == Approx(body.mass).epsilon(0).margin(0.5e-4));
     const auto com = numbersIn(t.rows[b][cCom]);
     REQUIRE(com.size() == 3);
-    for (int k = 0; k < 3; ++k) CHECK(com[k] == Approx(body.p_BoBcm_B[k] * 1e3).margin(0.005));
+    for (int k = 0; k < 3; ++k) CHECK(com[k] == Approx(body.p_BoBcm_B[k] * 1e3).epsilon(0).margin(0.005));
   }
   // Talus is one cuboid: its principal moments are the formula's, whatever its tilt.
   const Mat3 I = cuboidInertia(0.132, Vec3(0.055, 0.040, 0.032)) * 1e4;  // kg·cm²
@@ -80,14 +80,14 @@ TEST_CASE("body table: masses, centres and principal inertias read back equal th
   std::sort(expect.begin(), expect.end());
   const auto got = numbersIn(t.rows[0][cI]);
   REQUIRE(got.size() == 3);
-  for (int k = 0; k < 3; ++k) CHECK(got[k] == Approx(expect[k]).margin(0.0005));
+  for (int k = 0; k < 3; ++k) CHECK(got[k] == Approx(expect[k]).epsilon(0).margin(0.0005));
   // The thesis values are 0.288 / 0.445 / 0.509 for exactly this cuboid: the table's
   // difference column says how far we are from them.
   const auto dI = numbersIn(t.rows[0][cDI]);
   REQUIRE(dI.size() == 3);
-  CHECK(dI[0] == Approx(expect[0] - 0.288).margin(0.0005));
-  CHECK(dI[2] == Approx(expect[2] - 0.509).margin(0.0005));
-  CHECK(std::stod(t.rows[0][cDm]) == Approx(0.132 - 0.130).margin(1e-9));
+  CHECK(dI[0] == Approx(expect[0] - 0.288).epsilon(0).margin(0.0005));
+  CHECK(dI[2] == Approx(expect[2] - 0.509).epsilon(0).margin(0.0005));
+  CHECK(std::stod(t.rows[0][cDm]) == Approx(0.132 - 0.130).epsilon(0).margin(1e-9));
   CHECK(t.rows[1][cPub] == "—");  // calcaneus not in the published set
   CHECK(t.rows[2][cParts] == "metatarsal 1; sesamoid");
   // Without published values the comparison columns are absent.
@@ -105,11 +105,11 @@ TEST_CASE("joint table: axes, the angle between estimates and joint points") {
             cAxis = columnIndex(t, "axis in P"), cEst = columnIndex(t, "estimates (direction in G)"),
             cP = columnIndex(t, "joint point in P (mm)");
   REQUIRE(std::min({cAngle, cG, cAxis, cEst, cP}) >= 0);
-  CHECK(std::stod(t.rows[0][cAngle]) == Approx(2 * kTcHalfAngleDeg).margin(0.005));
+  CHECK(std::stod(t.rows[0][cAngle]) == Approx(2 * kTcHalfAngleDeg).epsilon(0).margin(0.005));
   const auto est = numbersIn(t.rows[0][cEst]);
   REQUIRE(est.size() == 6);
-  CHECK(est[0] == Approx(std::sin(kTcHalfAngleDeg * M_PI / 180)).margin(0.00005));
-  CHECK(est[3] == Approx(-std::sin(kTcHalfAngleDeg * M_PI / 180)).margin(0.00005));
+  CHECK(est[0] == Approx(std::sin(kTcHalfAngleDeg * M_PI / 180)).epsilon(0).margin(0.00005));
+  CHECK(est[3] == Approx(-std::sin(kTcHalfAngleDeg * M_PI / 180)).epsilon(0).margin(0.00005));
   CHECK(t.rows[1][cAngle] == "—");
   CHECK(t.rows[3][cAxis] == "zero (degenerate)");
   CHECK(t.rows[0][2] == "ground → talus");
@@ -117,11 +117,11 @@ TEST_CASE("joint table: axes, the angle between estimates and joint points") {
   const Vec3 p_G = (m.joints[0].p_PoJo_P + m.joints[2].p_PoJo_P + m.joints[3].p_PoJo_P) * 1e3;
   const auto got = numbersIn(t.rows[3][cG]);
   REQUIRE(got.size() == 3);
-  for (int k = 0; k < 3; ++k) CHECK(got[k] == Approx(p_G[k]).margin(0.005));
+  for (int k = 0; k < 3; ++k) CHECK(got[k] == Approx(p_G[k]).epsilon(0).margin(0.005));
   const auto axis = numbersIn(t.rows[1][cAxis]);
   REQUIRE(axis.size() == 3);
   const Vec3 u = Vec3(1, 0.5, -0.8).normalized();
-  for (int k = 0; k < 3; ++k) CHECK(axis[k] == Approx(u[k]).margin(0.00005));
+  for (int k = 0; k < 3; ++k) CHECK(axis[k] == Approx(u[k]).epsilon(0).margin(0.00005));
 }
 
 TEST_CASE("estimate table: each estimate's source and its angle to the averaged axis") {
@@ -131,7 +131,7 @@ TEST_CASE("estimate table: each estimate's source and its angle to the averaged 
   CHECK(tables[0].rows[0][4] == "malleoli");
   CHECK(tables[0].rows[1][4] == "Scott & Winter figure");
   // TC's axis (z) bisects its two estimates, 7° either side.
-  for (const auto& r : tables[0].rows) CHECK(std::stod(r[3]) == Approx(kTcHalfAngleDeg).margin(0.005));
+  for (const auto& r : tables[0].rows) CHECK(std::stod(r[3]) == Approx(kTcHalfAngleDeg).epsilon(0).margin(0.005));
 }
 
 TEST_CASE("largest estimate angle is accurate for nearly equal directions") {
@@ -151,16 +151,16 @@ TEST_CASE("site, part and source tables carry the model's numbers") {
   const auto pG = numbersIn(sites[0].rows[1][3]);  // 1T on met1, in G
   const Vec3 expect = (m.joints[0].p_PoJo_P + m.joints[2].p_PoJo_P + m.sites[1].p_BoS_B) * 1e3;
   REQUIRE(pG.size() == 3);
-  for (int k = 0; k < 3; ++k) CHECK(pG[k] == Approx(expect[k]).margin(0.005));
-  CHECK(std::stod(sites[0].rows[1][5]) == Approx(7.1).margin(0.005));  // cm²
+  for (int k = 0; k < 3; ++k) CHECK(pG[k] == Approx(expect[k]).epsilon(0).margin(0.005));
+  CHECK(std::stod(sites[0].rows[1][5]) == Approx(7.1).epsilon(0).margin(0.005));  // cm²
 
   const auto parts = htmlTables(renderGfm(partTable(m), "parts"));
   REQUIRE(parts[0].rows.size() == 5);
   CHECK(parts[0].rows[2][4] == "L 59.00, r_o 17.30, r_i 15.30");
   CHECK(parts[0].rows[0][4] == "55.00 × 40.00 × 32.00 (L × W × H)");
   const auto axis = numbersIn(parts[0].rows[0][6]);  // talus cuboid turned 20° about y
-  CHECK(axis[0] == Approx(std::cos(20 * M_PI / 180)).margin(0.00005));
-  CHECK(axis[2] == Approx(-std::sin(20 * M_PI / 180)).margin(0.00005));
+  CHECK(axis[0] == Approx(std::cos(20 * M_PI / 180)).epsilon(0).margin(0.00005));
+  CHECK(axis[2] == Approx(-std::sin(20 * M_PI / 180)).epsilon(0).margin(0.00005));
 
   const auto src = htmlTables(renderGfm(sourceTable(m), "src"));
   REQUIRE(src[0].rows.size() == 1);
