@@ -2,10 +2,20 @@
 // tests/fuzz/regressions/<reader>/ run through the same contract as the fuzz targets
 // (tests/fuzz/Readers.h: a result or an InputError, nothing else), in the normal build
 // and under the sanitizers. The project's own inputs and the bad-input corpora go through
-// it as well, so the contract is checked on every build, not only when fuzzing.
+// it as well, so the contract is checked on every build, not only when fuzzing. Since
+// the contract lets a reader refuse anything, the valid inputs among them must also be
+// accepted: a reader that refused every file would keep the contract.
 #include <catch2/catch.hpp>
 #include <filesystem>
+#include <map>
 
+#include "generator/common/InputError.h"
+#include "generator/common/Json.h"
+#include "generator/compile/Compiler.h"
+#include "generator/model/ModelJson.h"
+#include "loads/src/LoadsJson.h"
+#include "loads/src/MotFile.h"
+#include "targets/common/StateFile.h"
 #include "tests/fuzz/Readers.h"
 #include "tests/support/Cli.h"
 
@@ -46,7 +56,8 @@ TEST_CASE("every kept fuzz crasher now gives a result or an InputError") {
       ++n;
     }
   }
-  SUCCEED(n << " regression inputs replayed");
+  INFO(n << " regression inputs replayed");
+  CHECK(n >= 1);  // the folder holds one at least: an empty or moved folder is no pass
 }
 
 TEST_CASE("the project's inputs and the bad-input corpora keep the reader contract") {
@@ -65,4 +76,64 @@ TEST_CASE("the project's inputs and the bad-input corpora keep the reader contra
       ++n;
     }
   CHECK(n >= 60);
+}
+
+namespace {
+
+bool isModelFile(const fs::path& f) {
+  const std::string n = f.filename().string(), ext = ".model.json";
+  return n.size() > ext.size() && n.compare(n.size() - ext.size(), ext.size(), ext) == 0;
+}
+
+// The reader's verdict on a valid file: "" if it accepted the file, else the InputError's
+// line. A STATE file is read against every model in `models`.
+std::string refusal(fuzz::Reader reader, const fs::path& file, const std::vector<Model>& models) {
+  const std::string name = file.string(), text = test::slurp(name);
+  try {
+    switch (reader) {
+      case fuzz::Reader::Anatomy: (void)compileAnatomy(name, parseJsonText(name, text), {}, text); break;
+      case fuzz::Reader::Model: (void)modelFromJson(name, parseJsonText(name, text)); break;
+      case fuzz::Reader::Loads: (void)loads::readLoadsText(name, text); break;
+      case fuzz::Reader::Mot: (void)loads::readMotText(name, text); break;
+      case fuzz::Reader::State:
+        for (const Model& m : models) (void)stateFromJson(name, parseJsonText(name, text), m);
+        break;
+    }
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+}  // namespace
+
+TEST_CASE("the readers accept the project's own inputs and the corpus's companion files") {
+  const std::string good = "tests/bad-inputs/good";
+  // The models the STATE companions are used with (tests/bad-inputs/*/*.expect), and the
+  // default anatomy, which the fuzz contract reads STATE files against.
+  std::vector<Model> models;
+  for (const fs::path& f : filesIn(test::sourcePath(good)))
+    if (isModelFile(f)) models.push_back(modelFromJson(f.string(), parseJsonFile(f.string())));
+  models.push_back(compileAnatomyFile(test::sourcePath("anatomy/scott-winter-1993.json")));
+  std::vector<std::pair<fuzz::Reader, fs::path>> valid;
+  for (const char* dir : {"anatomy", "anatomy/variants"})
+    for (const fs::path& f : filesIn(test::sourcePath(dir), ".md")) valid.emplace_back(fuzz::Reader::Anatomy, f);
+  valid.emplace_back(fuzz::Reader::Anatomy, test::sourcePath("tests/generator/minimal.json"));
+  valid.emplace_back(fuzz::Reader::Loads, test::sourcePath("loads/stance-synthetic.json"));
+  for (const fs::path& f : filesIn(test::sourcePath(good)))
+    valid.emplace_back(f.extension() == ".mot" ? fuzz::Reader::Mot : isModelFile(f) ? fuzz::Reader::Model : fuzz::Reader::State,
+                       f);
+  std::map<fuzz::Reader, int> perReader;
+  for (const auto& [reader, file] : valid) {
+    INFO(fuzz::toString(reader) << " reader, valid input " << file.string());
+    CHECK(refusal(reader, file, models) == "");
+    replay(reader, file);  // and what the contract does with the result
+    ++perReader[reader];
+  }
+  // Every reader saw valid files: a listing that came back empty is no pass.
+  CHECK(perReader[fuzz::Reader::Anatomy] >= 3);
+  CHECK(perReader[fuzz::Reader::Model] >= 2);
+  CHECK(perReader[fuzz::Reader::Loads] >= 1);
+  CHECK(perReader[fuzz::Reader::Mot] >= 2);
+  CHECK(perReader[fuzz::Reader::State] >= 1);
 }
