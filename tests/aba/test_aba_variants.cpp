@@ -19,6 +19,11 @@ struct Worst {
   double vs_crba = 0, vs_first = 0;
 };
 
+// |a - b| in units of the smaller of 1 + |b| and `scale` (0 when a == b).
+double relError(double a, double b, double scale) {
+  return a == b ? 0.0 : std::abs(a - b) / std::min(1 + std::abs(b), scale);
+}
+
 // n states and loads on one model, every build; q'' and energies, and q'' alone.
 void checkBuilds(const Model& model, std::mt19937_64& rng, int n, bool tissue, std::vector<Worst>& worst) {
   const auto& builds = aba::cpuVariants();
@@ -40,20 +45,26 @@ void checkBuilds(const Model& model, std::mt19937_64& rng, int n, bool tissue, s
         if (!(qddot[i] == out.qddot[i]))
           FAIL_CHECK(builds[b].name << ": " << model.name << " state " << k << " v[" << i << "]: accelerations "
                                     << qddot[i] << " forwardDynamics " << out.qddot[i]);
+      // Each q''_i to 1e-10 of the smaller of 1 + |q''_i| and the largest |q''| of the
+      // state, T and V to 1e-10 of the smaller of 1 + |E| and |T| + |V|: relative, and
+      // never looser than the floor of 1 alone (with which the foot's T, near 0.05 J,
+      // would be compared to 2e-9 of itself).
+      const double qscale = model.nv > 0 ? cr.qddot.cwiseAbs().maxCoeff() : 0.0;
       for (int i = 0; i < model.nv; ++i) {
-        const double err = std::abs(out.qddot[i] - cr.qddot[i]) / (1 + std::abs(cr.qddot[i]));
+        const double err = relError(out.qddot[i], cr.qddot[i], qscale);
         worst[b].vs_crba = std::max(worst[b].vs_crba, err);
-        if (err > 1e-10)
+        if (!(err <= 1e-10))
           FAIL_CHECK(builds[b].name << ": " << model.name << " state " << k << " v[" << i << "]: ABA "
-                                    << out.qddot[i] << " CRBA " << cr.qddot[i]);
+                                    << out.qddot[i] << " CRBA " << cr.qddot[i] << " (" << err << " relative)");
       }
       if (b == 0) continue;
-      double d = std::abs(out.kinetic_energy - first.kinetic_energy) / (1 + std::abs(first.kinetic_energy));
-      d = std::max(d, std::abs(out.potential_energy - first.potential_energy) / (1 + std::abs(first.potential_energy)));
-      for (int i = 0; i < model.nv; ++i)
-        d = std::max(d, std::abs(out.qddot[i] - first.qddot[i]) / (1 + std::abs(first.qddot[i])));
+      const double escale = std::abs(first.kinetic_energy) + std::abs(first.potential_energy);
+      const double fscale = model.nv > 0 ? first.qddot.cwiseAbs().maxCoeff() : 0.0;
+      double d = std::max(relError(out.kinetic_energy, first.kinetic_energy, escale),
+                          relError(out.potential_energy, first.potential_energy, escale));
+      for (int i = 0; i < model.nv; ++i) d = std::max(d, relError(out.qddot[i], first.qddot[i], fscale));
       worst[b].vs_first = std::max(worst[b].vs_first, d);
-      if (d > 1e-10) FAIL_CHECK(builds[b].name << " and " << builds[0].name << ": " << model.name << " state " << k
+      if (!(d <= 1e-10)) FAIL_CHECK(builds[b].name << " and " << builds[0].name << ": " << model.name << " state " << k
                                                << " differ by " << d << " (relative)");
     }
   }
