@@ -7,7 +7,8 @@ set(CMAKE_CXX_EXTENSIONS OFF)
 if(NOT CMAKE_BUILD_TYPE)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
 endif()
-set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+include(GNUInstallDirs)
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_BINDIR})
 set(CMAKE_POSITION_INDEPENDENT_CODE ON)
 
 option(FOOTMBS_SANITIZE "Build with AddressSanitizer + UndefinedBehaviorSanitizer" OFF)
@@ -28,6 +29,10 @@ if(FOOTMBS_SANITIZE)
   endif()
 endif()
 
+# __FILE__ (in asserts, which stay on in the files compiled with -UNDEBUG) relative to
+# the source root: a binary names no folder of the machine it was built on.
+add_compile_options(-fmacro-prefix-map=${CMAKE_SOURCE_DIR}/=)
+
 # Aggregates of findings are initialised partially on purpose (the rest default).
 add_compile_options(-Wall -Wextra -Wno-unused-parameter -Wno-missing-field-initializers)
 
@@ -41,9 +46,6 @@ find_package(Catch2 2 REQUIRED)
 # #include "generator/model/Model.h".
 include_directories(${CMAKE_SOURCE_DIR})
 
-# Where the CLI and tests find the project's own data files (schemas, anatomy, loads).
-add_compile_definitions(FOOTMBS_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
-
 add_subdirectory(generator)
 add_subdirectory(targets)
 add_subdirectory(loads)
@@ -56,3 +58,6 @@ add_subdirectory(tests)
 if(FOOTMBS_BENCH)
   add_subdirectory(bench)
 endif()
+
+include(cmake/Install.cmake)
+include(cmake/Package.cmake)

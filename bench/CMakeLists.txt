@@ -1,5 +1,7 @@
 # Benchmarks (Google Benchmark). scripts/bench runs footmbs_bench and prints the table.
 find_package(benchmark REQUIRED)
+# The workload reads the default anatomy from the source tree (as the tests do).
+add_compile_definitions(FOOTMBS_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 
 add_executable(footmbs_bench
   main.cpp

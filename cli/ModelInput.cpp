@@ -1,7 +1,6 @@
 #include "cli/ModelInput.h"
 
-#include <filesystem>
-
+#include "cli/DataDir.h"
 #include "generator/common/FileIO.h"
 #include "generator/common/Json.h"
 #include "generator/compile/Compiler.h"
@@ -27,10 +26,6 @@ ModelInput readModelInput(const std::string& path) {
   return mi;
 }
 
-std::string defaultLoadsPath() {
-  const std::string rel = "loads/stance-synthetic.json";
-  if (std::filesystem::exists(rel)) return rel;
-  return std::string(FOOTMBS_SOURCE_DIR) + "/" + rel;
-}
+std::string defaultLoadsPath() { return dataFile("loads/stance-synthetic.json"); }
 
 }  // namespace footmbs::cli

@@ -17,8 +17,9 @@ struct ModelInput {
 
 ModelInput readModelInput(const std::string& path);
 
-// The project's default loads file: loads/stance-synthetic.json below the working
-// directory, else below the source tree the binary was built from.
+// The project's default loads file: loads/stance-synthetic.json in the data folder
+// (cli/DataDir.h). Not the working directory's: a file that happens to lie there must
+// not change a result unasked.
 std::string defaultLoadsPath();
 
 }  // namespace footmbs::cli

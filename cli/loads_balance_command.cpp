@@ -1,10 +1,10 @@
 // footmbs loads balance: joint torques (and tissue penetrations) made consistent with a
 // model by inverse dynamics, so that the verifier's `all` case shows only what the
 // model adds.
-#include <filesystem>
 #include <iostream>
 
 #include "cli/Commands.h"
+#include "cli/DataDir.h"
 #include "cli/ModelInput.h"
 #include "generator/common/FileIO.h"
 #include "loads/src/Loads.h"
@@ -31,10 +31,7 @@ void addLoadsBalance(CLI::App& group, int& status) {
       const loads::StanceLoads L = loads::readLoadsFile(*loadsIn);
       loads::checkAgainstModel(L, mi.model);
       const loads::StanceLoads B = verify::balanceLoads(mi.model, L, *opt);
-      namespace fs = std::filesystem;
-      const fs::path schema = fs::path(FOOTMBS_SOURCE_DIR) / "schema" / "loads.schema.json";
-      const fs::path dir = fs::absolute(fs::path(*out)).parent_path().lexically_normal();
-      writeFileAtomic(*out, loads::loadsToText(B, schema.lexically_normal().lexically_relative(dir).generic_string()));
+      writeFileAtomic(*out, loads::loadsToText(B, loadsSchemaRefFor(*out)));
       std::cout << "balanced " << B.torque.size() << " torque and " << B.penetration.size() << " penetration curves against "
                 << mi.model.name << "; wrote " << *out << "\n";
       return 0;

@@ -2,26 +2,16 @@
 //   import-mot  OpenSim IK + GRF .mot files to a loads file
 //   check       read a loads file, list its curves and the jumps its outside policies make
 #include <cstdio>
-#include <filesystem>
 #include <iostream>
 
 #include "cli/Commands.h"
+#include "cli/DataDir.h"
 #include "generator/common/FileIO.h"
 #include "loads/src/Loads.h"
 
 namespace footmbs::cli {
 
 namespace {
-
-// "$schema" of a written loads file: the repository's schema, relative to the output's
-// folder so that editors find it; a pure function of the output path.
-std::string schemaRefFor(const std::string& out) {
-  namespace fs = std::filesystem;
-  const fs::path schema = fs::path(FOOTMBS_SOURCE_DIR) / "schema" / "loads.schema.json";
-  const fs::path dir = fs::absolute(fs::path(out)).parent_path().lexically_normal();
-  const fs::path rel = schema.lexically_normal().lexically_relative(dir);
-  return rel.empty() ? schema.string() : rel.generic_string();
-}
 
 void addImportMot(CLI::App& group, int& status) {
   auto* cmd = group.add_subcommand("import-mot", "OpenSim inverse-kinematics and ground-reaction .mot files to a loads file");
@@ -39,7 +29,7 @@ void addImportMot(CLI::App& group, int& status) {
     status = guarded([] {
       opt.side = side;
       const auto r = loads::importMot(ik, grf, opt);
-      const std::string text = loads::loadsToText(r.loads, schemaRefFor(out));
+      const std::string text = loads::loadsToText(r.loads, loadsSchemaRefFor(out));
       writeFileAtomic(out, text);
       std::cout << r.report << "wrote " << out << "\n";
       return 0;

@@ -5,6 +5,7 @@
 #include <future>
 #include <iostream>
 
+#include "cli/BuildInfo.h"
 #include "cli/Commands.h"
 #include "cli/ModelInput.h"
 #include "generator/common/FileIO.h"
@@ -59,6 +60,7 @@ int runVerify(const VerifyOptions& o) {
   }
 
   Json results = verify::runVerification(in, o.settings);
+  results["build"] = buildInfoJson();
   results["model_compiled"] = modelToJson(mi.model);
   if (mi.published.is_object()) results["published"] = mi.published;
   if (!baseline.is_null()) results["baseline"] = verify::compareBaseline(baseline, results, o.baseline);
@@ -82,7 +84,7 @@ void addVerifyCommand(CLI::App& app, int& status) {
   auto* cmd = app.add_subcommand("verify", "Cross-check the engines on a model and isolate what is wrong in it");
   auto o = std::make_shared<VerifyOptions>();
   cmd->add_option("INPUT", o->input, "Anatomy (.json) or compiled model (.model.json)")->required();
-  cmd->add_option("--loads", o->loads, "Stance loads file (default loads/stance-synthetic.json)");
+  cmd->add_option("--loads", o->loads, "Stance loads file (default: the data folder's loads/stance-synthetic.json)");
   cmd->add_option("--out", o->out, "Output directory (default out/<model name>/)");
   cmd->add_option("--baseline", o->baseline, "results.json of an earlier run to compare accelerations with");
   cmd->add_option("--samples", o->settings.samples, "Stance samples from 0 % to 100 %")->check(CLI::Range(2, 1000000));

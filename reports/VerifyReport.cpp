@@ -272,6 +272,16 @@ std::string verifyReportMarkdown(const Json& r) {
     for (auto s = r["settings"].begin(); s != r["settings"].end(); ++s) t.row({s.key(), s.value().dump()});
     md << t.str();
   }
+  // The build that computed the results (results of earlier versions have none).
+  if (r.contains("build") && r["build"].is_object()) {
+    const Json& b = r["build"];
+    md << "\nComputed by footmbs " << escapeText(b["footmbs"]) << ", commit `" << b["commit"].get<std::string>() << "` ("
+       << escapeText(b["build_type"]) << ", " << escapeText(b["compiler"]) << ")";
+    const char* sep = ", with ";
+    for (auto l = b["libraries"].begin(); l != b["libraries"].end(); ++l, sep = ", ")
+      md << sep << escapeText(l.key()) << " " << escapeText(l.value());
+    md << ".\n";
+  }
   return md.str();
 }
 

@@ -26,7 +26,8 @@ target_compile_options(fmbs_aba PRIVATE $<$<CONFIG:Release>:-O3> -ffp-contract=f
 add_library(fmbs_simbody STATIC
   simbody/SimbodyEngine.cpp
   simbody/SimbodySystem.cpp
-  simbody/LoadingForce.cpp)
+  simbody/LoadingForce.cpp
+  simbody/SimbodyVersion.cpp)
 target_link_libraries(fmbs_simbody PUBLIC fmbs_loading PRIVATE ${Simbody_LIBRARIES})
 target_include_directories(fmbs_simbody PRIVATE ${Simbody_INCLUDE_DIR})
 target_compile_options(fmbs_simbody PRIVATE -UNDEBUG)

@@ -1,5 +1,10 @@
 include(Catch)
 
+# The tests read the project's files from the source tree. Only they (and the
+# benchmarks) get the source path: the footmbs binary finds its data beside itself
+# (cli/DataDir.cpp), so it runs the same installed as in the build tree.
+add_compile_definitions(FOOTMBS_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+
 add_library(fmbs_test_main STATIC test_main.cpp)
 target_link_libraries(fmbs_test_main PUBLIC Catch2::Catch2)
 target_compile_definitions(fmbs_test_main PUBLIC
@@ -52,3 +57,6 @@ footmbs_test(test_verify SOURCES verify/test_verify_default.cpp verify/test_veri
   verify/test_verify_report.cpp
   LIBS fmbs_common)
 footmbs_test(test_balance SOURCES verify/test_balance.cpp LIBS fmbs_verify fmbs_generator)
+# The binary as a tool (issue 21): --version and the build in results.json, and where it
+# finds its data. Installing and packaging are scripts/package-test's (they need root).
+footmbs_test(test_cli SOURCES cli/test_version.cpp cli/test_data_dir.cpp LIBS fmbs_common)

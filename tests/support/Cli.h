@@ -45,18 +45,25 @@ inline std::string scratchDir(const std::string& name) {
   return dir.string();
 }
 
-// Runs `footmbs ARGS` (args already shell-quoted where needed), from the source root.
-inline CliRun runCli(const std::string& args, const std::string& tag = "run") {
+// Runs `ENV footmbs ARGS` from the folder `cwd` (args already shell-quoted where needed;
+// env: "NAME=VALUE ..." put before the command, quoted likewise).
+inline CliRun runCliIn(const std::string& cwd, const std::string& args, const std::string& tag = "run",
+                       const std::string& env = "") {
   const std::string dir = scratchDir("cli-" + tag);
   const std::string outFile = dir + "/stdout", errFile = dir + "/stderr";
-  const std::string cmd = "cd " + shellQuote(FOOTMBS_SOURCE_DIR) + " && " + shellQuote(FOOTMBS_CLI) + " " + args +
-                          " >" + shellQuote(outFile) + " 2>" + shellQuote(errFile) + " </dev/null";
+  const std::string cmd = "cd " + shellQuote(cwd) + " && " + env + " " + shellQuote(FOOTMBS_CLI) + " " + args + " >" +
+                          shellQuote(outFile) + " 2>" + shellQuote(errFile) + " </dev/null";
   const int raw = std::system(cmd.c_str());
   CliRun r;
   r.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
   r.out = slurp(outFile);
   r.err = slurp(errFile);
   return r;
+}
+
+// Runs `footmbs ARGS` from the source root.
+inline CliRun runCli(const std::string& args, const std::string& tag = "run") {
+  return runCliIn(FOOTMBS_SOURCE_DIR, args, tag);
 }
 
 inline std::string sourcePath(const std::string& rel) { return std::string(FOOTMBS_SOURCE_DIR) + "/" + rel; }
