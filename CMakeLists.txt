@@ -29,10 +29,6 @@ if(FOOTMBS_SANITIZE)
   endif()
 endif()
 
-# __FILE__ (in asserts, which stay on in the files compiled with -UNDEBUG) relative to
-# the source root: a binary names no folder of the machine it was built on.
-add_compile_options(-fmacro-prefix-map=${CMAKE_SOURCE_DIR}/=)
-
 # Aggregates of findings are initialised partially on purpose (the rest default).
 add_compile_options(-Wall -Wextra -Wno-unused-parameter -Wno-missing-field-initializers)
 
