@@ -15,6 +15,11 @@ foreach(dir schema anatomy loads)
   file(CREATE_LINK ${CMAKE_SOURCE_DIR}/${dir} ${FOOTMBS_STAGED_DATA_DIR}/${dir} SYMBOLIC)
 endforeach()
 
+# Installing and packaging (cpack's preinstall step) take the binary and the man page as
+# they are built (scripts/package-test builds just those two) instead of building every
+# test and benchmark first, which would be most of the time a package takes.
+set(CMAKE_SKIP_INSTALL_ALL_DEPENDENCY ON)
+
 install(TARGETS footmbs RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 
 set(data_dest ${CMAKE_INSTALL_DATADIR}/footmbs)
@@ -38,5 +43,11 @@ add_custom_command(OUTPUT ${man_page}
           -DSOURCE_DIR=${CMAKE_SOURCE_DIR} -DGIT=${GIT_EXECUTABLE} -P ${CMAKE_SOURCE_DIR}/cmake/ManPage.cmake
   DEPENDS footmbs ${CMAKE_SOURCE_DIR}/cmake/ManPage.cmake
   VERBATIM)
-add_custom_target(footmbs_man ALL DEPENDS ${man_page})
+# Not part of a sanitizer build's `all`: nobody installs one, and its binary would run
+# under the sanitizers' exit checks inside the build.
+if(FOOTMBS_SANITIZE)
+  add_custom_target(footmbs_man DEPENDS ${man_page})
+else()
+  add_custom_target(footmbs_man ALL DEPENDS ${man_page})
+endif()
 install(FILES ${man_page} DESTINATION ${CMAKE_INSTALL_MANDIR}/man1)
