@@ -1,7 +1,6 @@
 #include "cli/ModelInput.h"
 
-#include <filesystem>
-
+#include "cli/DataDir.h"
 #include "generator/common/FileIO.h"
 #include "generator/common/Json.h"
 #include "generator/compile/Compiler.h"
@@ -27,14 +26,7 @@ ModelInput readModelInput(const std::string& path) {
   return mi;
 }
 
-namespace {
-std::string projectFile(const std::string& rel) {
-  if (std::filesystem::exists(rel)) return rel;
-  return std::string(FOOTMBS_SOURCE_DIR) + "/" + rel;
-}
-}  // namespace
-
-std::string defaultLoadsPath() { return projectFile("loads/stance-synthetic.json"); }
-std::string defaultAnatomyPath() { return projectFile("anatomy/scott-winter-1993.json"); }
+std::string defaultLoadsPath() { return dataFile("loads/stance-synthetic.json"); }
+std::string defaultAnatomyPath() { return dataFile("anatomy/scott-winter-1993.json"); }
 
 }  // namespace footmbs::cli
