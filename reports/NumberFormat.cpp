@@ -48,6 +48,5 @@ std::string general(double value) {
 }
 
 std::string vec(const Vec3& v, double scale, int decimals) { return vector3(v, scale, decimals, &fixed); }
-std::string signedVec(const Vec3& v, double scale, int decimals) { return vector3(v, scale, decimals, &signedFixed); }
 
 }  // namespace footmbs::report

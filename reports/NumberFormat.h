@@ -42,7 +42,6 @@ std::string general(double value);
 
 // "(x, y, z)" with each component scaled by `scale` and printed by fixed().
 std::string vec(const Vec3& v, double scale, int decimals);
-std::string signedVec(const Vec3& v, double scale, int decimals);
 
 // Formats for the common quantities (value in SI, text in report units).
 inline std::string massKg(double m) { return fixed(m, kMassDecimals); }

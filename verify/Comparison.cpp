@@ -63,6 +63,12 @@ bool Agreement::passes(double tolSimbody, double tolCrba) const {
   return true;
 }
 
+bool Agreement::passesCrba(double tolCrba) const {
+  for (const JointAgreement& ja : joints_)
+    if (ja.non_finite[kAba] || ja.non_finite[kCrba] || !(ja.max_rel_diff[kCrba] <= tolCrba)) return false;
+  return true;
+}
+
 double Agreement::worstRel(int e, int* coord) const {
   double w = 0;
   for (int i = 0; i < static_cast<int>(joints_.size()); ++i) {

@@ -36,6 +36,8 @@ public:
   void add(const DynamicsResult out[kEngines], double at, const Eigen::VectorXd& scale);
 
   bool passes(double tolSimbody, double tolCrba) const;
+  // The ABA against the CRBA path alone (what can be said when Simbody is missing).
+  bool passesCrba(double tolCrba) const;
   bool measured() const { return count_ > 0; }
   const std::vector<JointAgreement>& joints() const { return joints_; }
   // Largest relative difference over coordinates for engine e, and the coordinate index.

@@ -14,11 +14,16 @@ namespace footmbs::verify {
 
 namespace {
 
+// One stage: q' from v, and v' from the engine (with its energies when `out` is given).
 void derivative(EngineSet& es, int engine, const Loading& l, const State& s, Eigen::VectorXd& qdot,
-                Eigen::VectorXd& vdot, DynamicsResult& out) {
+                Eigen::VectorXd& vdot, DynamicsResult* out) {
   aba::qdotFromV(es.abaModel(), s, qdot);
-  es.runOne(engine, s, l, out);
-  vdot = out.qddot;
+  if (!out) {
+    es.accelerations(engine, s, l, vdot);
+    return;
+  }
+  es.runOne(engine, s, l, *out);
+  vdot = out->qddot;
 }
 
 void normalizeQuaternions(const Model& m, State& s) {
@@ -28,21 +33,20 @@ void normalizeQuaternions(const Model& m, State& s) {
 
 }  // namespace
 
-void rk4Step(EngineSet& es, int engine, const Loading& l, double h, State& s) {
+void rk4Step(EngineSet& es, int engine, const Loading& l, double h, State& s, DynamicsResult* start) {
   const Model& m = es.model();
-  DynamicsResult out = aba::makeResult(es.abaModel());
   Eigen::VectorXd k1q, k1v, k2q, k2v, k3q, k3v, k4q, k4v;
   State t = s;
-  derivative(es, engine, l, s, k1q, k1v, out);
+  derivative(es, engine, l, s, k1q, k1v, start);
   t.q = s.q + 0.5 * h * k1q;
   t.v = s.v + 0.5 * h * k1v;
-  derivative(es, engine, l, t, k2q, k2v, out);
+  derivative(es, engine, l, t, k2q, k2v, nullptr);
   t.q = s.q + 0.5 * h * k2q;
   t.v = s.v + 0.5 * h * k2v;
-  derivative(es, engine, l, t, k3q, k3v, out);
+  derivative(es, engine, l, t, k3q, k3v, nullptr);
   t.q = s.q + h * k3q;
   t.v = s.v + h * k3v;
-  derivative(es, engine, l, t, k4q, k4v, out);
+  derivative(es, engine, l, t, k4q, k4v, nullptr);
   s.q += h / 6.0 * (k1q + 2 * k2q + 2 * k3q + k4q);
   s.v += h / 6.0 * (k1v + 2 * k2v + 2 * k3v + k4v);
   normalizeQuaternions(m, s);
@@ -125,15 +129,23 @@ DriftRun integrate(EngineSet& es, int e, const State& s0, const Loading& l, doub
   r.energy.push_back(num(E0));
   if (keep) r.q.push_back(s.q);
   DynamicsResult out = aba::makeResult(es.abaModel());
-  for (int k = 1; k <= steps && r.finite; ++k) {
-    rk4Step(es, e, l, h, s);
-    es.runOne(e, s, l, out);
+  // The energy of each state comes with the first stage of the step that leaves it; the
+  // last state's takes one evaluation of its own.
+  const auto record = [&](int k) {
     const double E = out.kinetic_energy + out.potential_energy;
     r.finite = std::isfinite(E) && s.q.allFinite();
     r.drift = std::max(r.drift, std::abs(E - E0));
     r.max_kinetic = std::max(r.max_kinetic, out.kinetic_energy);
     if (keep && k % every == 0) r.energy.push_back(num(E));
+  };
+  for (int k = 1; k <= steps && r.finite; ++k) {
+    rk4Step(es, e, l, h, s, k > 1 ? &out : nullptr);
+    if (k > 1) record(k - 1);
     if (keep) r.q.push_back(s.q);
+  }
+  if (r.finite) {
+    es.runOne(e, s, l, out);
+    record(steps);
   }
   if (!r.finite) r.drift = INFINITY;
   return r;
@@ -141,15 +153,99 @@ DriftRun integrate(EngineSet& es, int e, const State& s0, const Loading& l, doub
 
 }  // namespace
 
-Json passiveSimulation(EngineSet& es, const State& s0, const Settings& st, bool* ok, std::vector<std::string>* failures) {
-  const Model& m = es.model();
+namespace {
+
+Loading passiveLoading(const Model& m) {
   Loading l;
   l.gravity_G = m.gravity_G;
   l.joint_springs = false;
   l.tau = Eigen::VectorXd::Zero(m.nv);
-  const int steps = std::max(1, static_cast<int>(std::lround(st.sim_duration / st.sim_step)));
-  const int every = std::max(1, steps / 200);   // samples kept for the plot
+  return l;
+}
 
+int simulationSteps(const Settings& st) { return std::max(1, static_cast<int>(std::lround(st.sim_duration / st.sim_step))); }
+int plotEvery(const Settings& st) { return std::max(1, simulationSteps(st) / 200); }
+
+}  // namespace
+
+EngineSimulation simulateEngine(EngineSet& es, int e, const State& s0, const Settings& st) {
+  const Model& m = es.model();
+  const Loading l = passiveLoading(m);
+  const int steps = simulationSteps(st), every = plotEvery(st);
+  constexpr double kEps = std::numeric_limits<double>::epsilon();
+  EngineSimulation sim;
+  sim.ran = true;
+  DriftRun run = integrate(es, e, s0, l, st.sim_step, steps, every, true);
+  sim.q = std::move(run.q);
+  const std::size_t points = static_cast<std::size_t>(steps / every) + 1;
+  while (run.energy.size() < points) run.energy.push_back(num(NAN));   // past a blow-up
+  // The energy's own rounding: its terms' size, accumulated over the steps.
+  const double scale = potentialScale(m, s0, false) + run.max_kinetic;
+  Json drifts = Json::array({num(run.drift)}), floors = Json::array();
+  double last = run.drift, order = NAN, floor = st.drift_floor * kEps * scale * std::sqrt(steps);
+  floors.push_back(num(floor));
+  std::string how;
+  if (run.finite) {
+    double h = st.sim_step;
+    int n = steps;
+    for (int level = 1; level <= 2 && !sim.pass; ++level) {
+      if (last <= floor) {
+        sim.pass = true;
+        how = "at the rounding floor";
+        break;
+      }
+      h /= 2;
+      n *= 2;
+      const double finer = integrate(es, e, s0, l, h, n, every, false).drift;
+      drifts.push_back(num(finer));
+      floor = st.drift_floor * kEps * scale * std::sqrt(n);
+      floors.push_back(num(floor));
+      order = std::log2(last / finer);
+      last = finer;
+      if (finer <= floor) {
+        sim.pass = true;
+        how = "at the rounding floor";
+      } else if (order >= st.min_order) {
+        sim.pass = true;
+        how = "converges at order " + formatNumber(order, 3);
+      }
+    }
+    if (!sim.pass) how = "does not converge (order " + formatNumber(order, 3) + " on the last halving)";
+  } else {
+    how = "left the finite numbers";
+  }
+  sim.json = {{"energy", run.energy},
+              {"E0", run.energy.front()},
+              {"drift_per_step", drifts},
+              {"rounding_floor", floors},
+              {"energy_scale", num(scale)},
+              {"rel_drift", num(run.finite ? run.drift / scale : NAN)},
+              {"order", num(order)},
+              {"max_kinetic", num(run.max_kinetic)},
+              {"finite", run.finite},
+              {"verdict", how},
+              {"pass", sim.pass}};
+  if (!sim.pass)
+    sim.failure = std::string(engineName(e)) + ": " + how + ", drift " + formatNumber(run.drift) + " J at " +
+                  formatNumber(st.sim_step) + " s steps";
+  // Simbody's own variable-step integrator: an independent reference for the RK4. Only
+  // for a sane model: on a singular one its error control shrinks the step without end,
+  // and the fixed-step run has already shown the fault.
+  if (e == kSimbody) {
+    if (!sim.pass) {
+      sim.reference = {{"skipped", "the fixed-step simulations already failed"}};
+    } else try {
+      sim.reference_q = es.simbody()->simulate(s0, l, st.sim_duration, st.sim_step, st.reference_accuracy).q;
+      sim.reference = {{"integrator", "Simbody RungeKuttaMersonIntegrator, accuracy " + formatNumber(st.reference_accuracy)}};
+    } catch (const std::exception& ex) {
+      sim.reference = {{"error", ex.what()}};
+    }
+  }
+  return sim;
+}
+
+Json passiveSimulation(const EngineSimulation sims[kEngines], const Settings& st, bool* ok, std::vector<std::string>* failures) {
+  const int steps = simulationSteps(st), every = plotEvery(st);
   Json out = Json::object();
   out["duration"] = st.sim_duration;
   out["step"] = st.sim_step;
@@ -157,94 +253,30 @@ Json passiveSimulation(EngineSet& es, const State& s0, const Settings& st, bool*
   Json times = Json::array();
   for (int k = 0; k <= steps; k += every) times.push_back(k * st.sim_step);
   out["t"] = times;
-
-  constexpr double kEps = std::numeric_limits<double>::epsilon();
-  std::vector<std::vector<Eigen::VectorXd>> traj(kEngines);
   *ok = true;
   for (int e = 0; e < kEngines; ++e) {
-    if (e == kSimbody && !es.hasSimbody()) continue;
-    DriftRun run = integrate(es, e, s0, l, st.sim_step, steps, every, true);
-    traj[e] = std::move(run.q);
-    while (run.energy.size() < times.size()) run.energy.push_back(num(NAN));   // past a blow-up
-    // The energy's own rounding: its terms' size, accumulated over the steps.
-    const double scale = potentialScale(m, s0, false) + run.max_kinetic;
-    Json drifts = Json::array({num(run.drift)}), floors = Json::array();
-    double last = run.drift, order = NAN, floor = st.drift_floor * kEps * scale * std::sqrt(steps);
-    floors.push_back(num(floor));
-    bool pass = false;
-    std::string how;
-    if (run.finite) {
-      double h = st.sim_step;
-      int n = steps;
-      for (int level = 1; level <= 2 && !pass; ++level) {
-        if (last <= floor) {
-          pass = true;
-          how = "at the rounding floor";
-          break;
-        }
-        h /= 2;
-        n *= 2;
-        const double finer = integrate(es, e, s0, l, h, n, every, false).drift;
-        drifts.push_back(num(finer));
-        floor = st.drift_floor * kEps * scale * std::sqrt(n);
-        floors.push_back(num(floor));
-        order = std::log2(last / finer);
-        last = finer;
-        if (finer <= floor) {
-          pass = true;
-          how = "at the rounding floor";
-        } else if (order >= st.min_order) {
-          pass = true;
-          how = "converges at order " + formatNumber(order, 3);
-        }
-      }
-      if (!pass) how = "does not converge (order " + formatNumber(order, 3) + " on the last halving)";
-    } else {
-      how = "left the finite numbers";
-    }
-    out["engines"][engineName(e)] = {{"energy", run.energy},
-                                     {"E0", run.energy.front()},
-                                     {"drift_per_step", drifts},
-                                     {"rounding_floor", floors},
-                                     {"energy_scale", num(scale)},
-                                     {"rel_drift", num(run.finite ? run.drift / scale : NAN)},
-                                     {"order", num(order)},
-                                     {"max_kinetic", num(run.max_kinetic)},
-                                     {"finite", run.finite},
-                                     {"verdict", how},
-                                     {"pass", pass}};
-    if (!pass) {
+    if (!sims[e].ran) continue;
+    out["engines"][engineName(e)] = sims[e].json;
+    if (!sims[e].pass) {
       *ok = false;
-      failures->push_back(std::string(engineName(e)) + ": " + how + ", drift " + formatNumber(run.drift) + " J at " +
-                          formatNumber(st.sim_step) + " s steps");
+      failures->push_back(sims[e].failure);
     }
   }
   // Trajectories through the same integrator must coincide to rounding.
-  auto maxDiff = [&](int a, int b) {
+  auto maxDiff = [&](const std::vector<Eigen::VectorXd>& a, const std::vector<Eigen::VectorXd>& b) {
     double d = 0;
-    const std::size_t n = std::min(traj[a].size(), traj[b].size());
+    const std::size_t n = std::min(a.size(), b.size());
     if (n == 0) return static_cast<double>(NAN);
-    for (std::size_t k = 0; k < n; ++k) d = std::max(d, (traj[a][k] - traj[b][k]).cwiseAbs().maxCoeff());
-    return n == traj[a].size() && n == traj[b].size() ? d : static_cast<double>(INFINITY);
+    for (std::size_t k = 0; k < n; ++k) d = std::max(d, (a[k] - b[k]).cwiseAbs().maxCoeff());
+    return n == a.size() && n == b.size() ? d : static_cast<double>(INFINITY);
   };
-  out["max_abs_dq_aba_crba"] = num(maxDiff(kAba, kCrba));
-  if (es.hasSimbody()) {
-    out["max_abs_dq_aba_simbody"] = num(maxDiff(kAba, kSimbody));
-    // Simbody's own variable-step integrator: an independent reference for the RK4.
-    // Only for a sane model: on a singular one its error control shrinks the step
-    // without end, and the fixed-step runs have already shown the fault.
-    if (!*ok) {
-      out["simbody_integrator"] = {{"skipped", "the fixed-step simulations already failed"}};
-    } else try {
-      const auto ref = es.simbody()->simulate(s0, l, st.sim_duration, st.sim_step, st.reference_accuracy);
-      double d = 0;
-      const std::size_t n = std::min(ref.q.size(), traj[kAba].size());
-      for (std::size_t k = 0; k < n; ++k) d = std::max(d, (ref.q[k] - traj[kAba][k]).cwiseAbs().maxCoeff());
-      out["simbody_integrator"] = {{"integrator", "Simbody RungeKuttaMersonIntegrator, accuracy " + formatNumber(st.reference_accuracy)},
-                                   {"max_abs_dq_vs_aba_rk4", num(n == traj[kAba].size() ? d : NAN)}};
-    } catch (const std::exception& e) {
-      out["simbody_integrator"] = {{"error", e.what()}};
-    }
+  out["max_abs_dq_aba_crba"] = num(maxDiff(sims[kAba].q, sims[kCrba].q));
+  if (sims[kSimbody].ran) {
+    out["max_abs_dq_aba_simbody"] = num(maxDiff(sims[kAba].q, sims[kSimbody].q));
+    Json ref = sims[kSimbody].reference;
+    if (!*ok) ref = {{"skipped", "the fixed-step simulations already failed"}};
+    else if (!sims[kSimbody].reference_q.empty()) ref["max_abs_dq_vs_aba_rk4"] = num(maxDiff(sims[kSimbody].reference_q, sims[kAba].q));
+    out["simbody_integrator"] = ref;
   }
   return out;
 }

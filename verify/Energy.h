@@ -14,7 +14,9 @@
 namespace footmbs::verify {
 
 // One fixed-step RK4 step of engine e's dynamics under a frozen loading (h may be < 0).
-void rk4Step(EngineSet& es, int engine, const Loading& l, double h, State& s);
+// `start`, when given, receives the engine's result at s itself (its first stage), so
+// that a caller tracking the energy along a trajectory pays no extra evaluation.
+void rk4Step(EngineSet& es, int engine, const Loading& l, double h, State& s, DynamicsResult* start = nullptr);
 
 // Total mechanical energy T + V of engine e at a state.
 double totalEnergy(EngineSet& es, int engine, const State& s, const Loading& l);
@@ -38,11 +40,22 @@ struct PowerBalance {
   int samples = 0;
 };
 
-// The passive simulation: gravity only, no springs, from `s0` at rest, through the same
-// RK4 for every engine at sim_step and sim_step / 2 (and / 4 when needed), with
-// Simbody's own error-controlled integrator as an independent reference. `failures`
-// gets one line per engine that fails.
-Json passiveSimulation(EngineSet& es, const State& s0, const Settings& settings, bool* ok,
+// The passive simulation: gravity only, no springs, from s0 at rest, through the same
+// RK4 for every engine at sim_step and sim_step / 2 (and / 4 when needed); for Simbody
+// also its own error-controlled integrator as an independent reference. One engine's
+// run is a task of its own (verify/Parallel.h); passiveSimulation() merges them.
+struct EngineSimulation {
+  bool ran = false, pass = false;
+  Json json;                          // this engine's energies, drifts and verdict
+  std::string failure;                // one line when it fails
+  std::vector<Eigen::VectorXd> q;     // q at every step of the run at sim_step
+  Json reference = Json::object();    // Simbody only: its reference integrator
+  std::vector<Eigen::VectorXd> reference_q;
+};
+EngineSimulation simulateEngine(EngineSet& es, int engine, const State& s0, const Settings& settings);
+
+// The merged results; `failures` gets one line per engine that fails.
+Json passiveSimulation(const EngineSimulation sims[kEngines], const Settings& settings, bool* ok,
                        std::vector<std::string>* failures);
 
 }  // namespace footmbs::verify

@@ -47,6 +47,21 @@ void EngineSet::runOne(int engine, const State& s, const Loading& l, DynamicsRes
   }
 }
 
+void EngineSet::accelerations(int engine, const State& s, const Loading& l, Eigen::VectorXd& qddot) {
+  switch (engine) {
+    case kAba: aba::accelerations(abaModel_, abaData_, s, l, qddot); return;
+    case kCrba: aba::crbaAccelerations(abaModel_, abaData_, s, l, qddot); return;
+    case kSimbody:
+      try {
+        if (!simbody_ || !s.q.allFinite() || !s.v.allFinite()) throw std::domain_error("non-finite state");
+        simbody_->accelerations(s, l, qddot);
+      } catch (const std::exception&) {
+        qddot.setConstant(model_.nv, std::numeric_limits<double>::quiet_NaN());
+      }
+      return;
+  }
+}
+
 void EngineSet::inverseDynamics(int engine, const State& s, const Eigen::VectorXd& qddot, const Loading& l,
                                 Eigen::VectorXd& tau) {
   switch (engine) {

@@ -31,6 +31,8 @@ public:
   // Forward dynamics in every available engine.
   void run(const State& s, const Loading& l, DynamicsResult out[kEngines]);
   void runOne(int engine, const State& s, const Loading& l, DynamicsResult& out);
+  // q'' alone (no energies, no hinge inertias): what an integrator's inner stages need.
+  void accelerations(int engine, const State& s, const Loading& l, Eigen::VectorXd& qddot);
 
   // Engine e's own inverse dynamics: the generalized forces that give `qddot` at `s`
   // under the loads of `l` other than its tau (ABA side: our RNEA on the ABA's frames;

@@ -54,7 +54,10 @@ struct Settings {
   double sim_step = 1e-3;          // s, fixed-step RK4; the check also runs step/2 (and step/4)
   double min_order = 2.5;          // RK4's energy error must fall at least 2^2.5 fold per halving
   double drift_floor = 100;        // rounding floor of the drift: this many eps x energy scale x sqrt(steps)
-  double reference_accuracy = 1e-10;   // Simbody's Runge-Kutta-Merson reference integrator
+  // Simbody's Runge-Kutta-Merson reference integrator. It feeds one reported figure (its
+  // distance from the ABA's RK4 trajectory, the RK4's own error), not a verdict; at 1e-8
+  // that figure is within 4 % of a 1e-12 reference's, at a third of 1e-10's cost.
+  double reference_accuracy = 1e-8;
   double power_step = 1e-4;        // s, central difference step of the power balance (Richardson)
   double power_rel = 1e-6;         // power-balance residual allowed, relative to the summed load powers
   int power_every = 10;            // the power balance runs at every power_every-th stance sample

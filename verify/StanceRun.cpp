@@ -113,20 +113,20 @@ void runStance(EngineSet& es, const loads::StanceLoads& loads, const Settings& s
       }
     }
 
-    Eigen::VectorXd allScale;
+    // Every case is taken in the curves' pose, so they share M(q).
+    const Eigen::MatrixXd absMinv = absInverseMassMatrix(es, sAll);
     for (CaseRun& run : sr.runs) {
       State s;
       Loading l;
       buildCase(m, sample, run.c, s, l, &used);
       es.run(s, l, out);
-      const Eigen::VectorXd scale = accelerationScale(es, s, l, out[kAba].qddot);
+      const Eigen::VectorXd scale = accelerationScale(es, s, l, out[kAba].qddot, absMinv);
       run.agreement.add(out, pct, scale);
       if (keep)
         for (int i = 0; i < nv; ++i)
           for (int e = 0; e < kEngines; ++e)
             if (haveEngine(e)) run.series[coordinateName(m, i)][engineName(e)].push_back(num(out[e].qddot[i]));
       if (run.c != LoadCase::All) continue;
-      allScale = scale;
       for (int e : {kCrba, kSimbody}) {
         if (!haveEngine(e)) continue;
         sr.energyT[e].add(out[kAba].kinetic_energy, out[e].kinetic_energy,

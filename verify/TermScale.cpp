@@ -65,15 +65,26 @@ Eigen::VectorXd forceTermSum(EngineSet& es, const State& s, const Loading& l) {
   return sum;
 }
 
-Eigen::VectorXd accelerationScale(EngineSet& es, const State& s, const Loading& l, const Eigen::VectorXd& qddot) {
+Eigen::MatrixXd absInverseMassMatrix(EngineSet& es, const State& s) {
   const Eigen::LLT<Eigen::MatrixXd> llt(es.massMatrix(s));
+  if (llt.info() != Eigen::Success) return {};
+  const int n = static_cast<int>(s.v.size());
+  const Eigen::MatrixXd Minv = llt.solve(Eigen::MatrixXd::Identity(n, n)).cwiseAbs();
+  return Minv.allFinite() ? Minv : Eigen::MatrixXd();
+}
+
+Eigen::VectorXd accelerationScale(EngineSet& es, const State& s, const Loading& l, const Eigen::VectorXd& qddot) {
+  return accelerationScale(es, s, l, qddot, absInverseMassMatrix(es, s));
+}
+
+Eigen::VectorXd accelerationScale(EngineSet& es, const State& s, const Loading& l, const Eigen::VectorXd& qddot,
+                                  const Eigen::MatrixXd& absMinv) {
   const int n = static_cast<int>(qddot.size());
   Eigen::VectorXd scale = Eigen::VectorXd::Zero(n);
   // A singular M (a fault the static checks name) has no M^-1 to bound anything with;
   // then each result is judged against itself alone, which hides nothing.
-  if (llt.info() == Eigen::Success) {
-    const Eigen::MatrixXd Minv = llt.solve(Eigen::MatrixXd::Identity(n, n));
-    const Eigen::VectorXd bound = Minv.cwiseAbs() * forceTermSum(es, s, l);
+  if (absMinv.size()) {
+    const Eigen::VectorXd bound = absMinv * forceTermSum(es, s, l);
     if (bound.allFinite()) scale = bound;
   }
   for (int i = 0; i < scale.size(); ++i)

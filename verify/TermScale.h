@@ -22,6 +22,11 @@ namespace footmbs::verify {
 Eigen::VectorXd forceTermSum(EngineSet& es, const State& s, const Loading& l);
 
 Eigen::VectorXd accelerationScale(EngineSet& es, const State& s, const Loading& l, const Eigen::VectorXd& qddot);
+// The same with |M^-1| at the state's q given (M depends on q alone, so cases that share
+// a pose share it; empty when M is singular).
+Eigen::VectorXd accelerationScale(EngineSet& es, const State& s, const Loading& l, const Eigen::VectorXd& qddot,
+                                  const Eigen::MatrixXd& absMinv);
+Eigen::MatrixXd absInverseMassMatrix(EngineSet& es, const State& s);
 Eigen::VectorXd torqueScale(EngineSet& es, const State& s, const Eigen::VectorXd& qddot, const Loading& l);
 
 // |T_a - T_b| is judged against max(T_a, T_b) (a sum of positive terms); V against

@@ -45,11 +45,13 @@ std::string agreementSentence(const Json& r) {
   const Json& v = r["verdict"];
   const bool simbody = r["engines"]["simbody"]["built"].get<bool>();
   std::ostringstream s;
-  const std::string engines = simbody ? "ABA, CRBA/RNEA and Simbody" : "ABA and CRBA/RNEA";
-  s << (v["engines_agree"].get<bool>() ? "The engines agree: " : "The engines disagree: ") << engines;
-  if (!simbody) {
+  if (simbody) {
+    s << (v["engines_agree"].get<bool>() ? "The engines agree: " : "The engines disagree: ") << "ABA, CRBA/RNEA and Simbody";
+  } else {
+    // Without Simbody only our two paths were compared; that is no disagreement.
     const std::string why = str(r["engines"]["simbody"], "error");
-    s << " (Simbody could not be built from the model" << (why.empty() ? "" : ": " + why) << ")";
+    s << "Simbody could not be built from the model" << (why.empty() ? "" : " (" + why + ")") << "; "
+      << (v.value("aba_crba_agree", false) ? "ABA and CRBA/RNEA agree" : "ABA and CRBA/RNEA disagree");
   }
   std::vector<std::string> ran;
   if (r["stance"]["available"].get<bool>())

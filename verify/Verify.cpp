@@ -97,22 +97,28 @@ void dynamicChecks(const VerifyInput& in, const Settings& st, EngineSet& es, Dyn
     Loading unused;
     buildCase(m, loads::sample(*in.loads, 0.0), LoadCase::Gravity, s0, unused);
   }
-  EngineSet simEngines(m), randomEngines(m);
+  EngineSet simbodySim(m), oursSim(m), randomEngines(m);
   std::vector<std::unique_ptr<EngineSet>> modeEngines;
   for (const auto& variant : in.helper_variants)
     modeEngines.push_back(in.loads ? std::make_unique<EngineSet>(variant.second) : nullptr);
   d.modes.resize(in.helper_variants.size());
-  // Longest first: the simulation (with Simbody's reference integrator), the random
-  // states, the stance cases, then the join modes.
+  // Longest first: Simbody's simulation (with its reference integrator), the stance
+  // cases, the random states, our engines' simulations, then the join modes.
+  EngineSimulation sims[kEngines];
   std::vector<std::function<void()>> tasks;
-  tasks.push_back([&] { d.simulation = passiveSimulation(simEngines, s0, st, &d.simOk, &d.simFailures); });
-  tasks.push_back([&] { runRandomStates(randomEngines, st, d.random); });
+  if (simbodySim.hasSimbody()) tasks.push_back([&] { sims[kSimbody] = simulateEngine(simbodySim, kSimbody, s0, st); });
   if (in.loads) tasks.push_back([&] { runStance(es, *in.loads, st, d.stance); });
+  tasks.push_back([&] { runRandomStates(randomEngines, st, d.random); });
+  tasks.push_back([&] {
+    sims[kAba] = simulateEngine(oursSim, kAba, s0, st);
+    sims[kCrba] = simulateEngine(oursSim, kCrba, s0, st);
+  });
   for (std::size_t i = 0; i < in.helper_variants.size(); ++i)
     tasks.push_back([&, i] {
       d.modes[i] = helperJoinMode(in.helper_variants[i].first, in.helper_variants[i].second, modeEngines[i].get(), in.loads, st);
     });
   runTasks(tasks, in.threads);
+  d.simulation = passiveSimulation(sims, st, &d.simOk, &d.simFailures);
 }
 
 // --- stage 5: what the runs say ------------------------------------------------------------
@@ -250,42 +256,44 @@ bool enginesAgree(const DynamicRuns& d, const StanceRun* sr, bool haveSimbody, c
 
 // --- the verdict ---------------------------------------------------------------------------
 
-Json verdict(const std::vector<Finding>& findings, bool agree, const WorstDifference& worst) {
+Json verdict(const std::vector<Finding>& findings, bool agree, bool oursAgree, const WorstDifference& worst) {
   int errors = 0, roots = 0;
   for (const Finding& f : findings) {
     errors += f.severity == Severity::Error;
     roots += f.severity == Severity::Error && f.root;
   }
-  return {{"engines_agree", agree}, {"errors", errors}, {"root_causes", roots}, {"worst", worst.toJson()},
-          {"exit_status", errors == 0 ? 0 : 1}};
+  return {{"engines_agree", agree}, {"aba_crba_agree", oursAgree}, {"errors", errors}, {"root_causes", roots},
+          {"worst", worst.toJson()}, {"exit_status", errors == 0 ? 0 : 1}};
 }
 
 }  // namespace
 
-Json runVerification(const VerifyInput& in, const Settings& st) {
-  const Model& m = *in.model;
-  Json r = header(in, st);
-  std::vector<Finding> findings;
-  const LintResult lint = staticChecks(in, st, r, findings);
+namespace {
 
-  EngineSet es(m);
+// --- stage 2: the engines --------------------------------------------------------------------
+
+// Needs: the model. Guarantees: r["engines"]; a finding when Simbody refuses the model.
+void buildEngines(const VerifyInput& in, const EngineSet& es, Json& r, std::vector<Finding>& findings) {
   r["engines"] = {{"aba", {{"built", true}}},
                   {"crba", {{"built", true}}},
                   {"simbody", {{"built", es.hasSimbody()}, {"error", es.simbodyError()}}}};
-  if (!es.hasSimbody()) {
-    Finding f{"engine-build-failed", Severity::Error, "", "", "", "", in.input_kind};
-    f.message = "Simbody could not be built from the model: " + es.simbodyError();
-    f.cause = "the model has a feature no physical mechanism has (e.g. a zero joint axis)";
-    f.fix = "see the other findings for the joint";
-    findings.push_back(f);
-  }
+  if (es.hasSimbody()) return;
+  Finding f{"engine-build-failed", Severity::Error, "", "", "", "", in.input_kind};
+  f.message = "Simbody could not be built from the model: " + es.simbodyError();
+  f.cause = "the model has a feature no physical mechanism has (e.g. a zero joint axis)";
+  f.fix = "see the other findings for the joint";
+  findings.push_back(f);
+}
 
-  DynamicRuns d(m, es.hasSimbody());
-  dynamicChecks(in, st, es, d);
+// --- stage 4: what the runs measured ----------------------------------------------------------
+
+// Needs: every run. Guarantees: r["stance"], r["random_states"], r["energy"], and the
+// findings of the runs. Given torques that do not balance are a finding about the loads,
+// and the `all` case is then not held to plausibility.
+void runFindings(const VerifyInput& in, const Settings& st, const LintResult& lint, bool haveSimbody,
+                 const DynamicRuns& d, Json& r, std::vector<Finding>& findings) {
+  const Model& m = *in.model;
   const StanceRun* sr = in.loads ? &d.stance : nullptr;
-
-  // What the engines say: given torques that do not balance are about the loads; the
-  // `all` case must then not be held to plausibility.
   bool unbalanced = false;
   if (sr) {
     unbalanced = balanceFindings(m, *sr, st, findings);
@@ -293,14 +301,14 @@ Json runVerification(const VerifyInput& in, const Settings& st) {
     reproductionFindings(m, *sr, st, findings);
     torqueAgreementFindings(m, *sr, st, findings);
   }
-  energyFindings(sr, d.random, es.hasSimbody(), st, findings);
-  r["stance"] = stanceJson(m, in.loads, d.stance, st, es.hasSimbody(), unbalanced);
+  energyFindings(sr, d.random, haveSimbody, st, findings);
+  r["stance"] = stanceJson(m, in.loads, d.stance, st, haveSimbody, unbalanced);
   r["random_states"] = {{"count", st.random_states},
                         {"pass", d.random.agreement.passes(st.tol_simbody, st.tol_crba)},
                         {"joints", d.random.agreement.toJson(st.tol_simbody, st.tol_crba)},
                         {"energy_rel_diff", {{"simbody", {{"T", num(d.random.eT)}, {"V", num(d.random.eV)}}},
                                              {"crba", {{"T", num(d.random.eT_crba)}, {"V", num(d.random.eV_crba)}}}}}};
-  r["energy"] = energyJson(d, sr, es.hasSimbody(), st);
+  r["energy"] = energyJson(d, sr, haveSimbody, st);
   if (!d.simOk) {
     Finding f{"simulation-energy-drift", Severity::Error, "", "", "gravity", "", "model"};
     std::string why;
@@ -310,57 +318,86 @@ Json runVerification(const VerifyInput& in, const Settings& st) {
     f.fix = "see the hinge-inertia findings; a singular hinge makes the motion unbounded";
     findings.push_back(f);
   }
+}
 
-  // Which engines agree, and the largest difference anywhere.
-  WorstDifference worst;
-  if (sr)
-    for (const CaseRun& run : sr->runs) worst.consider(run.agreement, m, "the " + std::string(toString(run.c)) + " case", true);
-  worst.consider(d.random.agreement, m, "random state", false);
-  const bool agree = enginesAgree(d, sr, es.hasSimbody(), st);
+// --- stage 5: a disagreement narrowed down ------------------------------------------------------
 
-  // Stage 6: a disagreement narrowed down to its smallest failing case.
-  if (!agree && sr && es.hasSimbody()) {
+// Needs: the stance runs of engines that disagree. Guarantees: r["isolation"] (the
+// smallest failing case at the worst sample of `all`) and the engines-disagree finding.
+void isolateDisagreement(const VerifyInput& in, const Settings& st, EngineSet& es, const DynamicRuns& d,
+                         const WorstDifference& worst, Json& r, std::vector<Finding>& findings) {
+  const Model& m = *in.model;
+  if (in.loads) {
     const JointAgreement* w = nullptr;
     double rel = -1;
-    for (const JointAgreement& ja : sr->runs[static_cast<int>(LoadCase::All)].agreement.joints())
+    for (const JointAgreement& ja : d.stance.runs[static_cast<int>(LoadCase::All)].agreement.joints())
       if (ja.max_rel_diff[kSimbody] > rel) rel = ja.max_rel_diff[kSimbody], w = &ja;
     if (w && rel > 0) {
       const loads::Sample sample = loads::sample(*in.loads, w->worst_at[kSimbody]);
+      // The same torques the run used there.
       Eigen::VectorXd tau;
-      if (sr->derived) {
+      if (d.stance.derived) {
         State s;
         Loading l;
         buildCase(m, sample, LoadCase::All, s, l);
         l.tau.setZero();
         es.inverseDynamics(kAba, s, targetQddot(m, sample), l, tau);
       }
-      r["isolation"] = bisectDisagreement(m, sample, st, sr->derived ? &tau : nullptr);
+      r["isolation"] = bisectDisagreement(m, sample, st, d.stance.derived ? &tau : nullptr);
     }
   }
-  if (!agree && es.hasSimbody()) {
-    Finding f{"engines-disagree", Severity::Error, worst.coordinate, "", "", "", "model"};
-    f.message = "the engines' accelerations differ by " + formatNumber(worst.rel, 3) + " of the terms summed (ABA vs " +
-                worst.engine + ", " + worst.where + "), beyond the tolerance";
-    f.cause = "either an engine is wrong or the model is singular so that rounding dominates";
-    f.fix = "see the isolation section for the smallest failing case";
-    if (r.contains("isolation") && r["isolation"].value("reproduced", false)) {
-      f.joint = r["isolation"]["worst_joint"];
-      const Json& loadsKept = r["isolation"]["loads"];
-      f.message += "; smallest failing case: bodies " + r["isolation"]["bodies"].dump() +
-                   (loadsKept.empty() ? ", with no load at all" : ", loads " + loadsKept.dump());
-    }
-    findings.push_back(f);
+  Finding f{"engines-disagree", Severity::Error, worst.coordinate, "", "", "", "model"};
+  f.message = "the engines' accelerations differ by " + formatNumber(worst.rel, 3) + " of the terms summed (ABA vs " +
+              worst.engine + ", " + worst.where + "), beyond the tolerance";
+  f.cause = "either an engine is wrong or the model is singular so that rounding dominates";
+  f.fix = "see the isolation section for the smallest failing case";
+  if (r.contains("isolation") && r["isolation"].value("reproduced", false)) {
+    f.joint = r["isolation"]["worst_joint"];
+    const Json& loadsKept = r["isolation"]["loads"];
+    f.message += "; smallest failing case: bodies " + r["isolation"]["bodies"].dump() +
+                 (loadsKept.empty() ? ", with no load at all" : ", loads " + loadsKept.dump());
   }
+  findings.push_back(f);
+}
 
-  if (!in.helper_variants.empty()) r["helper_join_modes"] = d.modes;
+// --- stage 6: the verdict -----------------------------------------------------------------------
 
+// Needs: every finding. Guarantees: r["findings"] grouped by root cause, r["verdict"].
+void conclude(std::vector<Finding>& findings, bool agree, bool oursAgree, const WorstDifference& worst, Json& r) {
   sortFindings(findings);
   groupByRootCause(findings);
   Json jf = Json::array();
   for (const Finding& f : findings) jf.push_back(f.toJson());
   r["findings"] = jf;
-  r["verdict"] = verdict(findings, agree, worst);
+  r["verdict"] = verdict(findings, agree, oursAgree, worst);
   r["verdict"]["text"] = verdictText(r);
+}
+
+}  // namespace
+
+Json runVerification(const VerifyInput& in, const Settings& st) {
+  const Model& m = *in.model;
+  Json r = header(in, st);
+  std::vector<Finding> findings;
+  const LintResult lint = staticChecks(in, st, r, findings);
+  EngineSet es(m);
+  buildEngines(in, es, r, findings);
+  DynamicRuns d(m, es.hasSimbody());
+  dynamicChecks(in, st, es, d);
+  runFindings(in, st, lint, es.hasSimbody(), d, r, findings);
+
+  WorstDifference worst;
+  if (in.loads)
+    for (const CaseRun& run : d.stance.runs) worst.consider(run.agreement, m, "the " + std::string(toString(run.c)) + " case", true);
+  worst.consider(d.random.agreement, m, "random state", false);
+  const bool agree = enginesAgree(d, in.loads ? &d.stance : nullptr, es.hasSimbody(), st);
+  bool oursAgree = d.random.agreement.passesCrba(st.tol_crba) || !d.random.agreement.measured();
+  if (in.loads)
+    for (const CaseRun& run : d.stance.runs) oursAgree = oursAgree && run.agreement.passesCrba(st.tol_crba);
+  // A Simbody that could not be built is its own finding, not a disagreement.
+  if (!agree && es.hasSimbody()) isolateDisagreement(in, st, es, d, worst, r, findings);
+  if (!in.helper_variants.empty()) r["helper_join_modes"] = d.modes;
+  conclude(findings, agree, oursAgree, worst, r);
   return r;
 }
 

@@ -307,6 +307,263 @@ public:
     return p;
   }
 
+  // /gravity: magnitude and unit; the direction is +z of G by definition.
+  void parseGravity(const JsonCursor& root) {
+    const JsonCursor g = root.at("gravity");
+    g.onlyKeys({"value", "unit", "source", "direction", "note"});
+    a_.gravity.ptr = g.pointer();
+    a_.gravity.dim = Dim::Acceleration;
+    a_.gravity.value = g.at("value").positive();
+    a_.gravity.unit = g.at("unit").string();
+    a_.gravity.source = g.at("source").string();
+    a_.units.push_back({a_.gravity.unit, g.at("unit").pointer(), Dim::Acceleration});
+    a_.gravity_direction = g.at("direction").string();
+    if (a_.gravity_direction != "+z")
+      g.at("direction").fail("gravity must point along +z of the model frame (z is down by definition)");
+  }
+
+  // /subject: the subject's body mass, when the anatomy gives one.
+  void parseSubject(const JsonCursor& root) {
+    const JsonCursor s = root.at("subject");
+    s.onlyKeys({"body_mass", "note"});
+    a_.body_mass = quantity(s.at("body_mass"), Dim::Mass);
+  }
+
+  // /ray_frames: the per-ray tables A_x, A_y and the heads' lateral offsets, as written.
+  void parseRayFrames(const JsonCursor& root) {
+    const JsonCursor r = root.at("ray_frames");
+    r.onlyKeys({"A_x", "A_y", "head_z", "rows", "note"});
+    a_.rays.ptr = r.pointer();
+    a_.rays.A_x = table(r.at("A_x"), true);
+    a_.rays.A_y = table(r.at("A_y"), true);
+    a_.rays.head_z = table(r.at("head_z"), false);
+  }
+
+  // /points: named point expressions, unresolved.
+  void parsePoints(const JsonCursor& root) {
+    const JsonCursor pts = root.at("points");
+    pts.array();
+    for (std::size_t i = 0; i < pts.size(); ++i) {
+      const JsonCursor p = pts.at(i);
+      p.onlyKeys({"name", "at", "note"});
+      a_.points.push_back({p.at("name").string(), p.pointer(), point(p.at("at"))});
+    }
+  }
+
+  // /mass_blocks: each block's mass and its named shares.
+  void parseMassBlocks(const JsonCursor& root) {
+    const JsonCursor blocks = root.at("mass_blocks");
+    blocks.array();
+    for (std::size_t i = 0; i < blocks.size(); ++i) {
+      const JsonCursor b = blocks.at(i);
+      b.onlyKeys({"name", "mass", "shares", "note"});
+      MassBlock mb;
+      mb.ptr = b.pointer();
+      mb.name = b.at("name").string();
+      mb.mass = quantity(b.at("mass"), Dim::Mass);
+      const JsonCursor shares = b.at("shares");
+      shares.array();
+      if (shares.size() == 0) shares.fail("a mass block needs at least one share");
+      mb.shares_ptr = shares.pointer();
+      for (std::size_t k = 0; k < shares.size(); ++k) {
+        const JsonCursor s = shares.at(k);
+        s.onlyKeys({"name", "factor", "source", "note"});
+        mb.shares.push_back({s.at("name").string(), s.at("source").string(), s.pointer(), s.at("factor").nonNegative()});
+      }
+      a_.blocks.push_back(mb);
+    }
+  }
+
+  // /base: the body the foot hangs from, and its joint to ground.
+  void parseBase(const JsonCursor& root) {
+    const JsonCursor b = root.at("base");
+    b.onlyKeys({"name", "joint", "type", "at", "mass", "note"});
+    a_.base.ptr = b.pointer();
+    a_.base.name = b.at("name").string();
+    a_.base.joint_name = b.at("joint").string();
+    a_.base.type = b.at("type").string();
+    if (a_.base.type != "weld" && a_.base.type != "free") b.at("type").fail("expected \"weld\" or \"free\"");
+    a_.base.at = point(b.at("at"));
+    a_.base.mass = optQuantity(b, "mass", Dim::Mass);
+  }
+
+  // /segments: each segment's parts (at most kMaxBodies bodies with the base).
+  void parseSegments(const JsonCursor& root) {
+    const JsonCursor segs = root.at("segments");
+    segs.array();
+    // The base is a body too.
+    if (segs.size() + 1 > kMaxBodies)
+      throw InputError(a_.file, segs.where(), std::to_string(segs.size()) + " segments",
+                       "a model may have at most " + std::to_string(kMaxBodies) + " bodies, the base included");
+    for (std::size_t i = 0; i < segs.size(); ++i) {
+      const JsonCursor s = segs.at(i);
+      s.onlyKeys({"name", "parts", "note"});
+      SegmentSpec seg;
+      seg.ptr = s.pointer();
+      seg.name = s.at("name").string();
+      const JsonCursor parts = s.at("parts");
+      parts.array();
+      if (parts.size() == 0) parts.fail("a segment needs at least one part");
+      for (std::size_t k = 0; k < parts.size(); ++k) seg.parts.push_back(part(parts.at(k)));
+      a_.segments.push_back(seg);
+    }
+  }
+
+  // /joints: revolute joints with their axes and locations, and welds.
+  void parseJoints(const JsonCursor& root) {
+    const JsonCursor joints = root.at("joints");
+    joints.array();
+    for (std::size_t i = 0; i < joints.size(); ++i) {
+      const JsonCursor j = joints.at(i);
+      JointSpec js;
+      js.ptr = j.pointer();
+      js.name = j.at("name").string();
+      js.type = j.at("type").string();
+      js.parent = name(j.at("parent"));
+      js.child = name(j.at("child"));
+      if (js.type == "revolute") {
+        j.onlyKeys({"name", "type", "parent", "child", "positive", "axis", "location", "stiffness", "damping",
+                    "q_rest", "opensim_coordinate", "note"});
+        js.positive = j.at("positive").string();
+        if (j.has("opensim_coordinate")) {
+          js.opensim_coordinate = j.at("opensim_coordinate").string();
+          checkCoordinateName(j.at("opensim_coordinate"), js.opensim_coordinate);
+        }
+        js.axis = axis(j.at("axis"));
+        js.stiffness = optQuantity(j, "stiffness", Dim::Stiffness);
+        js.damping = optQuantity(j, "damping", Dim::Damping);
+        js.q_rest = optQuantity(j, "q_rest", Dim::Angle);
+      } else if (js.type == "weld") {
+        j.onlyKeys({"name", "type", "parent", "child", "location", "note"});
+      } else {
+        j.at("type").fail("expected \"revolute\" or \"weld\" (only the base may be \"free\")");
+      }
+      js.location = location(j.at("location"));
+      a_.joints.push_back(js);
+    }
+  }
+
+  // /tissue_defaults: the tissue law's exponents and reference point.
+  void parseTissueDefaults(const JsonCursor& root) {
+    const JsonCursor t = root.at("tissue_defaults");
+    t.onlyKeys({"k", "m", "n", "reference_strain", "damping_fraction", "reference_rate", "note"});
+    a_.tissue.ptr = t.pointer();
+    a_.tissue.k = quantity(t.at("k"), Dim::Ratio);
+    a_.tissue.m = quantity(t.at("m"), Dim::Ratio);
+    a_.tissue.n = quantity(t.at("n"), Dim::Ratio);
+    a_.tissue.reference_strain = quantity(t.at("reference_strain"), Dim::Ratio);
+    a_.tissue.damping_fraction = quantity(t.at("damping_fraction"), Dim::Ratio);
+    a_.tissue.reference_rate = quantity(t.at("reference_rate"), Dim::Rate);
+  }
+
+  // /sites: the contact sites and their tissue.
+  void parseSites(const JsonCursor& root) {
+    const JsonCursor sites = root.at("sites");
+    sites.array();
+    for (std::size_t i = 0; i < sites.size(); ++i) {
+      const JsonCursor s = sites.at(i);
+      s.onlyKeys({"name", "body", "point", "peak_grf", "thickness", "area", "tissue", "region", "note"});
+      SiteSpec site;
+      site.ptr = s.pointer();
+      site.name = s.at("name").string();
+      site.body = name(s.at("body"));
+      site.point = point(s.at("point"));
+      site.peak_grf = quantity(s.at("peak_grf"), Dim::Force);
+      site.thickness = quantity(s.at("thickness"), Dim::Length);
+      site.area = quantity(s.at("area"), Dim::Area);
+      if (s.has("region")) {
+        site.region = s.at("region").string();
+        if (site.region != "heel" && site.region != "metatarsal_heads" && site.region != "toes")
+          s.at("region").fail("expected \"heel\", \"metatarsal_heads\" or \"toes\"");
+      }
+      if (s.has("tissue")) {
+        const JsonCursor t = s.at("tissue");
+        t.onlyKeys({"j", "k", "l", "m", "n", "note"});
+        site.tissue.ptr = t.pointer();
+        site.tissue.j = optQuantity(t, "j", Dim::Force);
+        site.tissue.k = optQuantity(t, "k", Dim::Ratio);
+        site.tissue.l = optQuantity(t, "l", Dim::TissueDamping);
+        site.tissue.m = optQuantity(t, "m", Dim::Ratio);
+        site.tissue.n = optQuantity(t, "n", Dim::Ratio);
+      }
+      a_.sites.push_back(site);
+    }
+  }
+
+  // /helpers: the thesis's massless helper segments and how they are joined.
+  void parseHelpers(const JsonCursor& root) {
+    const JsonCursor h = root.at("helpers");
+    h.onlyKeys({"join", "keep_separate", "segments", "note"});
+    HelpersSpec hs;
+    hs.ptr = h.pointer();
+    hs.join = h.at("join").string();
+    hs.join_ptr = h.at("join").pointer();
+    if (hs.join != "weld" && hs.join != "own_axis" && hs.join != "coaxial" && hs.join != "zero_axis")
+      h.at("join").fail("expected \"weld\", \"own_axis\", \"coaxial\" or \"zero_axis\"");
+    hs.keep_separate = h.has("keep_separate") && h.at("keep_separate").boolean();
+    const JsonCursor list = h.at("segments");
+    list.array();
+    for (std::size_t i = 0; i < list.size(); ++i) {
+      const JsonCursor e = list.at(i);
+      e.onlyKeys({"name", "parent", "carries", "at", "own_axis", "note"});
+      HelperSpec hp;
+      hp.ptr = e.pointer();
+      hp.name = e.at("name").string();
+      hp.parent = name(e.at("parent"));
+      hp.carries = name(e.at("carries"));
+      hp.at = point(e.at("at"));
+      if (e.has("own_axis")) hp.own_axis = estimate(e.at("own_axis"));
+      hs.list.push_back(hp);
+    }
+    if (1 + a_.segments.size() + hs.list.size() > kMaxBodies)
+      throw InputError(a_.file, list.where(), std::to_string(hs.list.size()) + " helper segments",
+                       "a model may have at most " + std::to_string(kMaxBodies) +
+                           " bodies, the base and the helper segments included");
+    a_.helpers = hs;
+  }
+
+  // /published: the thesis's tables, kept to compare with (never used to compile).
+  void parsePublished(const JsonCursor& root) {
+    const JsonCursor p = root.at("published");
+    p.onlyKeys({"masses", "inertias", "note"});
+    Published pub;
+    pub.ptr = p.pointer();
+    const JsonCursor pm = p.at("masses");
+    pm.onlyKeys({"unit", "source", "values", "note"});
+    pub.mass_unit = pm.at("unit").string();
+    pub.mass_source = pm.at("source").string();
+    a_.units.push_back({pub.mass_unit, pm.at("unit").pointer(), Dim::Mass});
+    const JsonCursor mv = pm.at("values");
+    mv.array();
+    for (std::size_t i = 0; i < mv.size(); ++i) {
+      const JsonCursor e = mv.at(i);
+      e.onlyKeys({"segment", "value", "note"});
+      pub.masses.push_back({e.at("segment").string(), e.pointer(), e.at("value").positive()});
+    }
+    const JsonCursor pi = p.at("inertias");
+    pi.onlyKeys({"unit", "source", "values", "note"});
+    pub.inertia_unit = pi.at("unit").string();
+    pub.inertia_source = pi.at("source").string();
+    a_.units.push_back({pub.inertia_unit, pi.at("unit").pointer(), Dim::Inertia});
+    const JsonCursor iv = pi.at("values");
+    iv.array();
+    for (std::size_t i = 0; i < iv.size(); ++i) {
+      const JsonCursor e = iv.at(i);
+      e.onlyKeys({"segment", "part", "xyz", "steiner_xyz", "note"});
+      PublishedInertia in;
+      in.ptr = e.pointer();
+      in.segment = e.at("segment").string();
+      if (e.has("part")) in.part = e.at("part").string();
+      in.xyz = vec3(e.at("xyz"));
+      if (e.has("steiner_xyz")) in.steiner = vec3(e.at("steiner_xyz"));
+      if (e.has("note")) in.note = e.at("note").string();
+      pub.inertias.push_back(in);
+    }
+    a_.published = pub;
+  }
+
+  // The file in its stages, each reading one top-level field; none resolves a name or a
+  // unit (that is Validate's), so a later field may name an earlier one freely.
   void parse(const JsonCursor& root) {
     root.onlyKeys({"$schema", "format", "name", "description", "interpretation", "gravity", "ray_frames", "points",
                    "mass_blocks", "base", "segments", "joints", "tissue_defaults", "sites", "helpers", "published",
@@ -314,249 +571,18 @@ public:
     if (root.at("format").string() != kAnatomyFormat)
       root.at("format").fail(std::string("expected \"") + kAnatomyFormat + "\"");
     a_.name = root.at("name").string();
-
-    {
-      const JsonCursor g = root.at("gravity");
-      g.onlyKeys({"value", "unit", "source", "direction", "note"});
-      a_.gravity.ptr = g.pointer();
-      a_.gravity.dim = Dim::Acceleration;
-      a_.gravity.value = g.at("value").positive();
-      a_.gravity.unit = g.at("unit").string();
-      a_.gravity.source = g.at("source").string();
-      a_.units.push_back({a_.gravity.unit, g.at("unit").pointer(), Dim::Acceleration});
-      a_.gravity_direction = g.at("direction").string();
-      if (a_.gravity_direction != "+z")
-        g.at("direction").fail("gravity must point along +z of the model frame (z is down by definition)");
-    }
-
-    if (root.has("subject")) {
-      const JsonCursor s = root.at("subject");
-      s.onlyKeys({"body_mass", "note"});
-      a_.body_mass = quantity(s.at("body_mass"), Dim::Mass);
-    }
-
-    {
-      const JsonCursor r = root.at("ray_frames");
-      r.onlyKeys({"A_x", "A_y", "head_z", "rows", "note"});
-      a_.rays.ptr = r.pointer();
-      a_.rays.A_x = table(r.at("A_x"), true);
-      a_.rays.A_y = table(r.at("A_y"), true);
-      a_.rays.head_z = table(r.at("head_z"), false);
-    }
-
-    if (root.has("points")) {
-      const JsonCursor pts = root.at("points");
-      pts.array();
-      for (std::size_t i = 0; i < pts.size(); ++i) {
-        const JsonCursor p = pts.at(i);
-        p.onlyKeys({"name", "at", "note"});
-        a_.points.push_back({p.at("name").string(), p.pointer(), point(p.at("at"))});
-      }
-    }
-
-    {
-      const JsonCursor blocks = root.at("mass_blocks");
-      blocks.array();
-      for (std::size_t i = 0; i < blocks.size(); ++i) {
-        const JsonCursor b = blocks.at(i);
-        b.onlyKeys({"name", "mass", "shares", "note"});
-        MassBlock mb;
-        mb.ptr = b.pointer();
-        mb.name = b.at("name").string();
-        mb.mass = quantity(b.at("mass"), Dim::Mass);
-        const JsonCursor shares = b.at("shares");
-        shares.array();
-        if (shares.size() == 0) shares.fail("a mass block needs at least one share");
-        mb.shares_ptr = shares.pointer();
-        for (std::size_t k = 0; k < shares.size(); ++k) {
-          const JsonCursor s = shares.at(k);
-          s.onlyKeys({"name", "factor", "source", "note"});
-          mb.shares.push_back({s.at("name").string(), s.at("source").string(), s.pointer(), s.at("factor").nonNegative()});
-        }
-        a_.blocks.push_back(mb);
-      }
-    }
-
-    {
-      const JsonCursor b = root.at("base");
-      b.onlyKeys({"name", "joint", "type", "at", "mass", "note"});
-      a_.base.ptr = b.pointer();
-      a_.base.name = b.at("name").string();
-      a_.base.joint_name = b.at("joint").string();
-      a_.base.type = b.at("type").string();
-      if (a_.base.type != "weld" && a_.base.type != "free") b.at("type").fail("expected \"weld\" or \"free\"");
-      a_.base.at = point(b.at("at"));
-      a_.base.mass = optQuantity(b, "mass", Dim::Mass);
-    }
-
-    {
-      const JsonCursor segs = root.at("segments");
-      segs.array();
-      // The base is a body too.
-      if (segs.size() + 1 > kMaxBodies)
-        throw InputError(a_.file, segs.where(), std::to_string(segs.size()) + " segments",
-                         "a model may have at most " + std::to_string(kMaxBodies) + " bodies, the base included");
-      for (std::size_t i = 0; i < segs.size(); ++i) {
-        const JsonCursor s = segs.at(i);
-        s.onlyKeys({"name", "parts", "note"});
-        SegmentSpec seg;
-        seg.ptr = s.pointer();
-        seg.name = s.at("name").string();
-        const JsonCursor parts = s.at("parts");
-        parts.array();
-        if (parts.size() == 0) parts.fail("a segment needs at least one part");
-        for (std::size_t k = 0; k < parts.size(); ++k) seg.parts.push_back(part(parts.at(k)));
-        a_.segments.push_back(seg);
-      }
-    }
-
-    {
-      const JsonCursor joints = root.at("joints");
-      joints.array();
-      for (std::size_t i = 0; i < joints.size(); ++i) {
-        const JsonCursor j = joints.at(i);
-        JointSpec js;
-        js.ptr = j.pointer();
-        js.name = j.at("name").string();
-        js.type = j.at("type").string();
-        js.parent = name(j.at("parent"));
-        js.child = name(j.at("child"));
-        if (js.type == "revolute") {
-          j.onlyKeys({"name", "type", "parent", "child", "positive", "axis", "location", "stiffness", "damping",
-                      "q_rest", "opensim_coordinate", "note"});
-          js.positive = j.at("positive").string();
-          if (j.has("opensim_coordinate")) {
-            js.opensim_coordinate = j.at("opensim_coordinate").string();
-            checkCoordinateName(j.at("opensim_coordinate"), js.opensim_coordinate);
-          }
-          js.axis = axis(j.at("axis"));
-          js.stiffness = optQuantity(j, "stiffness", Dim::Stiffness);
-          js.damping = optQuantity(j, "damping", Dim::Damping);
-          js.q_rest = optQuantity(j, "q_rest", Dim::Angle);
-        } else if (js.type == "weld") {
-          j.onlyKeys({"name", "type", "parent", "child", "location", "note"});
-        } else {
-          j.at("type").fail("expected \"revolute\" or \"weld\" (only the base may be \"free\")");
-        }
-        js.location = location(j.at("location"));
-        a_.joints.push_back(js);
-      }
-    }
-
-    {
-      const JsonCursor t = root.at("tissue_defaults");
-      t.onlyKeys({"k", "m", "n", "reference_strain", "damping_fraction", "reference_rate", "note"});
-      a_.tissue.ptr = t.pointer();
-      a_.tissue.k = quantity(t.at("k"), Dim::Ratio);
-      a_.tissue.m = quantity(t.at("m"), Dim::Ratio);
-      a_.tissue.n = quantity(t.at("n"), Dim::Ratio);
-      a_.tissue.reference_strain = quantity(t.at("reference_strain"), Dim::Ratio);
-      a_.tissue.damping_fraction = quantity(t.at("damping_fraction"), Dim::Ratio);
-      a_.tissue.reference_rate = quantity(t.at("reference_rate"), Dim::Rate);
-    }
-
-    {
-      const JsonCursor sites = root.at("sites");
-      sites.array();
-      for (std::size_t i = 0; i < sites.size(); ++i) {
-        const JsonCursor s = sites.at(i);
-        s.onlyKeys({"name", "body", "point", "peak_grf", "thickness", "area", "tissue", "region", "note"});
-        SiteSpec site;
-        site.ptr = s.pointer();
-        site.name = s.at("name").string();
-        site.body = name(s.at("body"));
-        site.point = point(s.at("point"));
-        site.peak_grf = quantity(s.at("peak_grf"), Dim::Force);
-        site.thickness = quantity(s.at("thickness"), Dim::Length);
-        site.area = quantity(s.at("area"), Dim::Area);
-        if (s.has("region")) {
-          site.region = s.at("region").string();
-          if (site.region != "heel" && site.region != "metatarsal_heads" && site.region != "toes")
-            s.at("region").fail("expected \"heel\", \"metatarsal_heads\" or \"toes\"");
-        }
-        if (s.has("tissue")) {
-          const JsonCursor t = s.at("tissue");
-          t.onlyKeys({"j", "k", "l", "m", "n", "note"});
-          site.tissue.ptr = t.pointer();
-          site.tissue.j = optQuantity(t, "j", Dim::Force);
-          site.tissue.k = optQuantity(t, "k", Dim::Ratio);
-          site.tissue.l = optQuantity(t, "l", Dim::TissueDamping);
-          site.tissue.m = optQuantity(t, "m", Dim::Ratio);
-          site.tissue.n = optQuantity(t, "n", Dim::Ratio);
-        }
-        a_.sites.push_back(site);
-      }
-    }
-
-    if (root.has("helpers")) {
-      const JsonCursor h = root.at("helpers");
-      h.onlyKeys({"join", "keep_separate", "segments", "note"});
-      HelpersSpec hs;
-      hs.ptr = h.pointer();
-      hs.join = h.at("join").string();
-      hs.join_ptr = h.at("join").pointer();
-      if (hs.join != "weld" && hs.join != "own_axis" && hs.join != "coaxial" && hs.join != "zero_axis")
-        h.at("join").fail("expected \"weld\", \"own_axis\", \"coaxial\" or \"zero_axis\"");
-      hs.keep_separate = h.has("keep_separate") && h.at("keep_separate").boolean();
-      const JsonCursor list = h.at("segments");
-      list.array();
-      for (std::size_t i = 0; i < list.size(); ++i) {
-        const JsonCursor e = list.at(i);
-        e.onlyKeys({"name", "parent", "carries", "at", "own_axis", "note"});
-        HelperSpec hp;
-        hp.ptr = e.pointer();
-        hp.name = e.at("name").string();
-        hp.parent = name(e.at("parent"));
-        hp.carries = name(e.at("carries"));
-        hp.at = point(e.at("at"));
-        if (e.has("own_axis")) hp.own_axis = estimate(e.at("own_axis"));
-        hs.list.push_back(hp);
-      }
-      if (1 + a_.segments.size() + hs.list.size() > kMaxBodies)
-        throw InputError(a_.file, list.where(), std::to_string(hs.list.size()) + " helper segments",
-                         "a model may have at most " + std::to_string(kMaxBodies) +
-                             " bodies, the base and the helper segments included");
-      a_.helpers = hs;
-    }
-
-    if (root.has("published")) {
-      const JsonCursor p = root.at("published");
-      p.onlyKeys({"masses", "inertias", "note"});
-      Published pub;
-      pub.ptr = p.pointer();
-      const JsonCursor pm = p.at("masses");
-      pm.onlyKeys({"unit", "source", "values", "note"});
-      pub.mass_unit = pm.at("unit").string();
-      pub.mass_source = pm.at("source").string();
-      a_.units.push_back({pub.mass_unit, pm.at("unit").pointer(), Dim::Mass});
-      const JsonCursor mv = pm.at("values");
-      mv.array();
-      for (std::size_t i = 0; i < mv.size(); ++i) {
-        const JsonCursor e = mv.at(i);
-        e.onlyKeys({"segment", "value", "note"});
-        pub.masses.push_back({e.at("segment").string(), e.pointer(), e.at("value").positive()});
-      }
-      const JsonCursor pi = p.at("inertias");
-      pi.onlyKeys({"unit", "source", "values", "note"});
-      pub.inertia_unit = pi.at("unit").string();
-      pub.inertia_source = pi.at("source").string();
-      a_.units.push_back({pub.inertia_unit, pi.at("unit").pointer(), Dim::Inertia});
-      const JsonCursor iv = pi.at("values");
-      iv.array();
-      for (std::size_t i = 0; i < iv.size(); ++i) {
-        const JsonCursor e = iv.at(i);
-        e.onlyKeys({"segment", "part", "xyz", "steiner_xyz", "note"});
-        PublishedInertia in;
-        in.ptr = e.pointer();
-        in.segment = e.at("segment").string();
-        if (e.has("part")) in.part = e.at("part").string();
-        in.xyz = vec3(e.at("xyz"));
-        if (e.has("steiner_xyz")) in.steiner = vec3(e.at("steiner_xyz"));
-        if (e.has("note")) in.note = e.at("note").string();
-        pub.inertias.push_back(in);
-      }
-      a_.published = pub;
-    }
+    parseGravity(root);
+    if (root.has("subject")) parseSubject(root);
+    parseRayFrames(root);
+    if (root.has("points")) parsePoints(root);
+    parseMassBlocks(root);
+    parseBase(root);
+    parseSegments(root);
+    parseJoints(root);
+    parseTissueDefaults(root);
+    parseSites(root);
+    if (root.has("helpers")) parseHelpers(root);
+    if (root.has("published")) parsePublished(root);
   }
 
 private:

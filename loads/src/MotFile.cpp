@@ -6,7 +6,6 @@
 #include <cmath>
 #include <cstdlib>
 
-#include "generator/common/FileIO.h"
 #include "generator/common/InputError.h"
 
 namespace footmbs::loads {
@@ -162,6 +161,5 @@ MotTable readMotText(const std::string& file, const std::string& text) {
   return t;
 }
 
-MotTable readMotFile(const std::string& path) { return readMotText(path, readInputFile(path)); }
 
 }  // namespace footmbs::loads

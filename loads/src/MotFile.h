@@ -29,10 +29,10 @@ struct MotTable {
   const std::vector<double>& time() const { return columns.front(); }
 };
 
-// Reads a .mot file. The first column must be "time" and strictly increasing; every
-// row must have one finite number per label; a declared row or column count
-// (nRows/datarows, nColumns/datacolumns) must match. InputError otherwise.
-MotTable readMotFile(const std::string& path);
+// Reads the text of a .mot file (`file` names it in messages). The first column must be
+// "time" and strictly increasing; every row must have one finite number per label; a
+// declared row or column count (nRows/datarows, nColumns/datacolumns) must match.
+// InputError otherwise.
 MotTable readMotText(const std::string& file, const std::string& text);
 
 }  // namespace footmbs::loads

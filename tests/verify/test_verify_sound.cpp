@@ -4,6 +4,8 @@
 // samples and states (the criteria scale with what they compare, not with the count).
 #include <catch2/catch.hpp>
 
+#include <cstdlib>
+
 #include "generator/common/NumberText.h"
 #include "tests/verify/Prose.h"
 #include "tests/verify/Variants.h"
@@ -15,10 +17,15 @@ using namespace footmbs::test;
 TEST_CASE("sound corpus: sixty feet within human variation verify clean") {
   const Json base = Json::parse(slurp(sourcePath("anatomy/scott-winter-1993.json")));
   const std::string dir = scratchDir("sound-corpus");
+  // Under the sanitizers (scripts/sanitize) the first members walk every path; the
+  // normal build runs all sixty.
+  const bool sanitized = std::getenv("FOOTMBS_SANITIZED") != nullptr;
+  const std::uint64_t members = sanitized ? 4 : 60;
+  if (sanitized) WARN("FOOTMBS_SANITIZED: the first " << members << " members of the sound corpus only");
   int clean = 0;
   double worstMargin = INFINITY;   // smallest tolerance / measured value over the corpus
   std::string worstWhat;
-  for (std::uint64_t seed = 1; seed <= 60; ++seed) {
+  for (std::uint64_t seed = 1; seed <= members; ++seed) {
     const Json v = soundVariant(base, seed);
     const std::string path = dir + "/variant-" + std::to_string(seed) + ".json";
     // The variant keeps the default's schema reference relative to anatomy/.
@@ -26,7 +33,7 @@ TEST_CASE("sound corpus: sixty feet within human variation verify clean") {
     w["$schema"] = sourcePath("schema/anatomy.schema.json");
     spit(path, w.dump(1));
     const VerifyRun r = runVerify(path, "sound-" + std::to_string(seed),
-                                  seed <= 10 ? "" : "--samples 301 --random-states 1500");
+                                  seed <= (sanitized ? 2 : 10) ? "" : "--samples 301 --random-states 1500");
     INFO("variant " << seed << ": " << r.cli.out << r.cli.err);
     CHECK(r.cli.status == 0);
     if (r.cli.status != 0)
@@ -38,7 +45,7 @@ TEST_CASE("sound corpus: sixty feet within human variation verify clean") {
     const double m = smallestMargin(r.results, &what);
     if (m < worstMargin) worstMargin = m, worstWhat = "variant " + std::to_string(seed) + ": " + what;
   }
-  CHECK(clean == 60);
+  CHECK(clean == static_cast<int>(members));
   // Every agreement criterion stays far from its tolerance on every foot.
   INFO("smallest margin " << worstMargin << " (" << worstWhat << ")");
   CHECK(worstMargin > 10);
