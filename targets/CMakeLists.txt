@@ -1,7 +1,7 @@
 add_library(fmbs_loading STATIC common/Loading.cpp common/StateFile.cpp)
 target_link_libraries(fmbs_loading PUBLIC fmbs_model)
 
-# aba/ and simbody/ add their libraries here.
+# aba/, crba/ and simbody/ add their libraries here.
 
 # Our own ABA, CRBA and RNEA (Featherstone). Simbody-free, so full Release flags apply;
 # -O3 but no -march: the CI machine may differ. The ABA is built for x86-64-v4, x86-64-v3
@@ -19,6 +19,20 @@ add_library(fmbs_aba STATIC
   aba/Stations.cpp)
 target_link_libraries(fmbs_aba PUBLIC fmbs_loading)
 target_compile_options(fmbs_aba PRIVATE $<$<CONFIG:Release>:-O3> -ffp-contract=fast)
+
+# The CRBA/RNEA reference path, built from the Model alone (targets/crba/Crba.h): it
+# shares no code with aba/ or simbody/, so that each can catch the others' mistakes.
+add_library(fmbs_crba STATIC
+  crba/CrbaData.cpp
+  crba/JointMotion.cpp
+  crba/OutwardKinematics.cpp
+  crba/AppliedLoads.cpp
+  crba/MassMatrix.cpp
+  crba/InverseDynamics.cpp
+  crba/ForwardDynamics.cpp
+  crba/Energy.cpp
+  crba/Inputs.cpp)
+target_link_libraries(fmbs_crba PUBLIC fmbs_loading)
 
 # The Simbody engine. Debian's Simbody is built without NDEBUG and one of its headers
 # changes layout with it, so everything that includes Simbody is compiled with

@@ -31,6 +31,10 @@ add_executable(test_aba_alloc aba/test_aba_alloc.cpp)
 target_link_libraries(test_aba_alloc PRIVATE fmbs_aba fmbs_test_support fmbs_generator)
 add_test(NAME test_aba_alloc COMMAND test_aba_alloc WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
 
+# The CRBA/RNEA path: closed forms, the ABA and Simbody, power, and the errors it catches.
+footmbs_test(test_crba SOURCES crba/test_crba_closed_form.cpp crba/test_crba_engines.cpp crba/test_crba_power.cpp
+  crba/test_crba_catches.cpp LIBS fmbs_crba fmbs_aba fmbs_simbody fmbs_test_support fmbs_generator)
+
 footmbs_test(test_reports SOURCES reports/test_tables.cpp reports/test_plots.cpp reports/test_drawing.cpp reports/test_diff.cpp reports/test_default_model.cpp LIBS fmbs_reports)
 
 footmbs_test(test_engines SOURCES engines/test_simbody_closed_form.cpp engines/test_cross_engine.cpp
