@@ -16,6 +16,7 @@
 #include "bench/Registry.h"
 #include "bench/Workload.h"
 #include "targets/aba/Aba.h"
+#include "targets/crba/Crba.h"
 #include "targets/simbody/SimbodyEngine.h"
 
 namespace footmbs::bench {
@@ -37,8 +38,8 @@ void setCounters(benchmark::State& st, const Workload& w) {
   st.counters["dof"] = w.model.nv;
 }
 
-// Our paths share the model/data split and the signature; Out is DynamicsResult (the
-// full call) or Eigen::VectorXd (q'' alone).
+// The ABA's calls share the model/data split and the signature; Out is DynamicsResult
+// (the full call) or Eigen::VectorXd (q'' alone).
 template <class Out>
 using OurForward = void (*)(const aba::AbaModel&, aba::AbaData&, const State&, const Loading&, Out&);
 
@@ -76,13 +77,26 @@ void simbodyForward(benchmark::State& st, const Workload& w, const std::vector<L
   setCounters(st, w);
 }
 
+// The CRBA path's q'' alone, on the Model itself with its own workspace.
+void crbaForward(benchmark::State& st, const Workload& w, const std::vector<Loading>& loads) {
+  crba::CrbaData data(w.model);
+  Eigen::VectorXd qddot = Eigen::VectorXd::Zero(w.model.nv);
+  std::size_t k = 0;
+  for (auto _ : st) {
+    const std::size_t i = w.index(k++);
+    crba::accelerations(w.model, data, w.states[i], loads[i], qddot);
+    sinkResult(qddot);
+  }
+  setCounters(st, w);
+}
+
 }  // namespace
 
 void registerForward() {
   using Fn = void (*)(benchmark::State&, const Workload&, const std::vector<Loading>&);
   const std::pair<const char*, Fn> engines[] = {
       {"aba", ourForward<Eigen::VectorXd, aba::accelerations>},
-      {"crba", ourForward<Eigen::VectorXd, aba::crbaAccelerations>},
+      {"crba", crbaForward},
       {"simbody", simbodyForward<false>}};
   for (const auto& [name, fn] : engines) {
     const std::string engine = name;

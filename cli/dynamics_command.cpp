@@ -17,6 +17,7 @@
 #include "generator/model/ModelJson.h"
 #include "targets/aba/Aba.h"
 #include "targets/common/StateFile.h"
+#include "targets/crba/Crba.h"
 #include "targets/simbody/SimbodyEngine.h"
 
 namespace footmbs::cli {
@@ -107,6 +108,26 @@ void printOneLine(std::ostream& os, const Ordered& j) {
   }
 }
 
+// One engine's entry: its result, or null and a warning when it cannot take the model
+// (the ABA or the CRBA path refusing it with std::invalid_argument, Simbody with a
+// SimbodyBuildError). run() builds the engine and fills the result.
+template <class Run>
+void runEngine(const char* name, const Model& model, bool withHinge, Run run, Ordered& engines, bool& trouble) {
+  EngineOutput out(name);
+  try {
+    DynamicsResult r;
+    run(r);
+    engines[name] = out.result(model, r, withHinge);
+  } catch (const std::invalid_argument& e) {
+    out.unavailable(e.what());
+    engines[name] = nullptr;
+  } catch (const sim::SimbodyBuildError& e) {
+    out.unavailable(e.what());
+    engines[name] = nullptr;
+  }
+  trouble |= out.warn();
+}
+
 int runDynamics(const std::string& modelPath, const std::string& statePath, const std::string& engine) {
   const Model model = readModelOrAnatomy(modelPath);
   const StateInput in = readStateFile(statePath, model);
@@ -114,43 +135,22 @@ int runDynamics(const std::string& modelPath, const std::string& statePath, cons
   Ordered engines = Ordered::object();
   bool trouble = false;
   const bool all = engine == "all";
-  if (all || engine == "aba" || engine == "crba") {
-    std::unique_ptr<aba::AbaModel> am;
-    std::string why;
-    try {
-      am = std::make_unique<aba::AbaModel>(model);
-    } catch (const std::invalid_argument& e) {
-      why = e.what();
-    }
-    for (const char* name : {"aba", "crba"}) {
-      if (!all && engine != name) continue;
-      EngineOutput out(name);
-      if (!am) {
-        out.unavailable(why);
-        engines[name] = nullptr;
-      } else {
-        aba::AbaData ad(*am);
-        DynamicsResult r = aba::makeResult(*am);
-        if (std::string(name) == "aba") aba::forwardDynamics(*am, ad, in.state, in.loading, r);
-        else aba::crbaForwardDynamics(*am, ad, in.state, in.loading, r);
-        engines[name] = out.result(model, r, std::string(name) == "aba");
-      }
-      trouble |= out.warn();
-    }
-  }
-  if (all || engine == "simbody") {
-    EngineOutput out("simbody");
-    try {
-      sim::SimbodyEngine se(model);
-      DynamicsResult r;
-      se.forward(in.state, in.loading, r);
-      engines["simbody"] = out.result(model, r, true);
-    } catch (const sim::SimbodyBuildError& e) {
-      out.unavailable(e.what());
-      engines["simbody"] = nullptr;
-    }
-    trouble |= out.warn();
-  }
+  if (all || engine == "aba")
+    runEngine("aba", model, true, [&](DynamicsResult& r) {
+      const aba::AbaModel am(model);
+      aba::AbaData ad(am);
+      r = aba::makeResult(am);
+      aba::forwardDynamics(am, ad, in.state, in.loading, r);
+    }, engines, trouble);
+  if (all || engine == "crba")
+    runEngine("crba", model, false, [&](DynamicsResult& r) {
+      crba::CrbaData cd(model);
+      r = crba::makeResult(model);
+      crba::forwardDynamics(model, cd, in.state, in.loading, r);
+    }, engines, trouble);
+  if (all || engine == "simbody")
+    runEngine("simbody", model, true, [&](DynamicsResult& r) { sim::SimbodyEngine(model).forward(in.state, in.loading, r); },
+              engines, trouble);
   Ordered doc = Ordered::object();
   doc["engines"] = engines;
   std::ostringstream os;

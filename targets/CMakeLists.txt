@@ -3,7 +3,7 @@ target_link_libraries(fmbs_loading PUBLIC fmbs_model)
 
 # aba/, crba/ and simbody/ add their libraries here.
 
-# Our own ABA, CRBA and RNEA (Featherstone). Simbody-free, so full Release flags apply;
+# Our own ABA and its RNEA (Featherstone). Simbody-free, so full Release flags apply;
 # -O3 but no -march: the CI machine may differ. The ABA is built for x86-64-v4, x86-64-v3
 # and the baseline, and the fastest build this CPU runs is picked on the first call
 # (targets/aba/CpuVariants.h); -ffp-contract=fast lets the v4 and v3 builds fuse
@@ -13,7 +13,6 @@ add_library(fmbs_aba STATIC
   aba/LeafProjection.cpp
   aba/Kinematics.cpp
   aba/Aba.cpp
-  aba/Crba.cpp
   aba/Rnea.cpp
   aba/Energy.cpp
   aba/Stations.cpp)

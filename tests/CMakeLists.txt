@@ -25,10 +25,10 @@ target_link_libraries(fmbs_test_support PUBLIC fmbs_loading)
 
 footmbs_test(test_aba SOURCES aba/test_aba_closed_form.cpp aba/test_aba_paths.cpp aba/test_aba_energy.cpp
   aba/test_aba_trouble.cpp aba/test_aba_sincos.cpp aba/test_aba_leaf.cpp aba/test_aba_column.cpp aba/test_aba_variants.cpp
-  aba/test_aba_steps.cpp aba/test_aba_model.cpp LIBS fmbs_aba fmbs_test_support fmbs_generator)
+  aba/test_aba_steps.cpp aba/test_aba_model.cpp LIBS fmbs_aba fmbs_crba fmbs_test_support fmbs_generator)
 # Counts every operator new: a separate executable so no other test's allocations count.
 add_executable(test_aba_alloc aba/test_aba_alloc.cpp)
-target_link_libraries(test_aba_alloc PRIVATE fmbs_aba fmbs_test_support fmbs_generator)
+target_link_libraries(test_aba_alloc PRIVATE fmbs_aba fmbs_crba fmbs_test_support fmbs_generator)
 add_test(NAME test_aba_alloc COMMAND test_aba_alloc WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
 
 # The CRBA/RNEA path: closed forms, the ABA and Simbody, power, and the errors it catches.
@@ -39,7 +39,7 @@ footmbs_test(test_reports SOURCES reports/test_tables.cpp reports/test_plots.cpp
 
 footmbs_test(test_engines SOURCES engines/test_simbody_closed_form.cpp engines/test_cross_engine.cpp
   engines/test_dynamics_command.cpp
-  LIBS fmbs_simbody fmbs_aba fmbs_test_support fmbs_generator)
+  LIBS fmbs_simbody fmbs_aba fmbs_crba fmbs_test_support fmbs_generator)
 footmbs_test(test_loads SOURCES loads/test_spline.cpp loads/test_curves.cpp loads/test_files.cpp loads/test_mot.cpp loads/test_cli.cpp
   loads/test_model_match.cpp LIBS fmbs_loads fmbs_generator)
 
@@ -47,7 +47,7 @@ footmbs_test(test_loads SOURCES loads/test_spline.cpp loads/test_curves.cpp load
 # faults, SIGKILL during verify, resource bounds. The fuzz targets need clang.
 footmbs_test(test_bad_inputs SOURCES bad-inputs/test_bad_inputs.cpp LIBS fmbs_common)
 footmbs_test(test_hardening SOURCES hardening/test_fuzz_regressions.cpp hardening/test_numerical_faults.cpp
-  hardening/test_atomic_kill.cpp hardening/test_resource_bounds.cpp fuzz/Readers.cpp LIBS fmbs_generator fmbs_loads fmbs_aba)
+  hardening/test_atomic_kill.cpp hardening/test_resource_bounds.cpp fuzz/Readers.cpp LIBS fmbs_generator fmbs_loads fmbs_aba fmbs_crba)
 if(FOOTMBS_FUZZ)
   add_subdirectory(fuzz)
 endif()

@@ -14,4 +14,4 @@ add_library(fmbs_verify STATIC
   Balance.cpp
   Parallel.cpp)
 find_package(Threads REQUIRED)
-target_link_libraries(fmbs_verify PUBLIC fmbs_aba fmbs_simbody fmbs_loads fmbs_model Threads::Threads)
+target_link_libraries(fmbs_verify PUBLIC fmbs_aba fmbs_crba fmbs_simbody fmbs_loads fmbs_model Threads::Threads)

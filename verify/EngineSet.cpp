@@ -3,6 +3,7 @@
 #include <limits>
 #include <stdexcept>
 
+#include "targets/crba/Crba.h"
 #include "targets/simbody/SimbodyEngine.h"
 
 namespace footmbs::verify {
@@ -16,7 +17,7 @@ const char* engineName(int e) {
   return "?";
 }
 
-EngineSet::EngineSet(const Model& model) : model_(model), abaModel_(model), abaData_(abaModel_) {
+EngineSet::EngineSet(const Model& model) : model_(model), abaModel_(model), abaData_(abaModel_), crbaData_(model) {
   // Simbody refuses some faulty models outright (a zero axis cannot become a UnitVec3);
   // that is a finding, not a crash, and the other two paths still run.
   try {
@@ -31,7 +32,7 @@ EngineSet::~EngineSet() = default;
 void EngineSet::runOne(int engine, const State& s, const Loading& l, DynamicsResult& out) {
   switch (engine) {
     case kAba: aba::forwardDynamics(abaModel_, abaData_, s, l, out); break;
-    case kCrba: aba::crbaForwardDynamics(abaModel_, abaData_, s, l, out); break;
+    case kCrba: crba::forwardDynamics(model_, crbaData_, s, l, out); break;
     case kSimbody:
       if (!simbody_) break;
       // Simbody refuses a non-finite state (and throws from inside realize); for the

@@ -7,6 +7,7 @@
 
 #include "targets/aba/Aba.h"
 #include "targets/common/Loading.h"
+#include "targets/crba/CrbaData.h"
 
 namespace footmbs::sim {
 class SimbodyEngine;
@@ -40,6 +41,7 @@ private:
   const Model& model_;
   aba::AbaModel abaModel_;
   aba::AbaData abaData_;
+  crba::CrbaData crbaData_;
   std::unique_ptr<sim::SimbodyEngine> simbody_;
   std::string simbodyError_;
 };

@@ -9,6 +9,7 @@
 
 #include "loads/src/StanceLoads.h"
 #include "targets/aba/Aba.h"
+#include "targets/crba/Crba.h"
 
 namespace footmbs::verify {
 
@@ -189,7 +190,8 @@ void checkHingeAndConditioning(const Model& m, const Locator& loc, const Setting
   none.joint_springs = false;
 
   Eigen::MatrixXd M(m.nv, m.nv);
-  aba::massMatrix(am, ad, st, M);
+  crba::CrbaData cd(m);
+  crba::massMatrix(m, cd, st, M);
   r.inertia_scale = m.nv > 0 ? M.diagonal().cwiseAbs().maxCoeff() : 0;
 
   // D depends on the configuration; probe q = 0 and a fixed set of random poses.

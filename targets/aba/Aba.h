@@ -1,8 +1,26 @@
 #pragma once
 // footmbs's own dynamics engine: Featherstone's Articulated Body Algorithm (RBDA 2008,
-// ch. 7), and beside it the Composite Rigid Body Algorithm (M) and the Recursive
-// Newton-Euler Algorithm (h, inverse dynamics), so that q'' = M^-1 (tau - h) is an
-// independent third path. No Simbody type appears here.
+// ch. 7), and beside it, on the same AbaModel frames, kinematics and load gathering, the
+// Recursive Newton-Euler Algorithm (h, inverse dynamics). No Simbody type appears here.
+//
+// The three paths the verifier compares (docs/verify.md, "What each comparison can
+// catch") share only the compiled Model, the Loading and the tissue law
+// (generator/model/TissueLaw.h):
+//   - this ABA;
+//   - the CRBA/RNEA path, q'' = M^-1 (tau - h) (targets/crba/Crba.h): built from the
+//     Model body by body, with its own frames, joint transforms, kinematics, station
+//     and site placement, load application, T, V and power; nothing of AbaModel,
+//     AbaData, Passes.h or Kinematics.h. It forms tau - h in extended precision, so that
+//     what it differs from the ABA by is the ABA's own error and rounding;
+//   - Simbody (targets/simbody/).
+// So ABA against CRBA catches an error in this engine's AbaModel (fused welds, engine
+// frames, central inertias, leaf projections), kinematics, station and tissue loads,
+// base motion, passes, T and V. Only Simbody catches a convention that both of our
+// paths read the same wrong way (the free joint's speeds, the base motion, V's zero) and
+// an error in a hinge inertia D (the CRBA has none). No comparison catches an error in
+// the Model, the Loading or the tissue law, which all three take as given. The
+// ABA-side RNEA below shares the ABA's kinematics and loads: inverseDynamics() checks
+// the ABA's passes, not its frames.
 //
 // Coordinates (targets/common/Loading.h): a revolute joint has one angle q and rate
 // q' = v. A free root (base only) has q = [qw qx qy qz  x y z], the quaternion of R_GB
@@ -49,21 +67,10 @@ void forwardDynamics(const AbaModel& model, AbaData& data, const State& state, c
 void accelerations(const AbaModel& model, AbaData& data, const State& state, const Loading& loading,
                    Eigen::VectorXd& qddot);
 
-// Joint-space inertia M (nv x nv) by CRBA.
-void massMatrix(const AbaModel& model, AbaData& data, const State& state, Eigen::MatrixXd& M);
-
 // h such that M q'' + h = tau: everything in the loading except tau goes into h (gravity,
 // velocity products, springs and dampers, station forces, base wrench, tissue, a
 // prescribed base motion). loading.tau is ignored.
 void biasForces(const AbaModel& model, AbaData& data, const State& state, const Loading& loading, Eigen::VectorXd& h);
-
-// q'' = M^-1 (tau - h) with a Cholesky (LLT) solve. hinge_inertia is left NaN; q'' is NaN
-// when M is not positive definite.
-void crbaForwardDynamics(const AbaModel& model, AbaData& data, const State& state, const Loading& loading,
-                         DynamicsResult& out);
-// Its q'' alone, as accelerations() for the ABA.
-void crbaAccelerations(const AbaModel& model, AbaData& data, const State& state, const Loading& loading,
-                       Eigen::VectorXd& qddot);
 
 // RNEA: the tau for which forwardDynamics(state, loads with that tau) gives qddot.
 // The tau of loadsWithoutTau is ignored; all its other loads count.

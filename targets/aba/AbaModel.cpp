@@ -134,11 +134,7 @@ AbaData::AbaData(const AbaModel& model)
       sin_angle(Eigen::VectorXd::Zero(model.size())),
       cos_angle(Eigen::VectorXd::Ones(model.size())),
       posed(model.size(), 0),
-      chain(model.size(), -1),
-      M(model.model().nv, model.model().nv),
-      h(model.model().nv),
-      rhs(model.model().nv),
-      llt(model.model().nv) {
+      chain(model.size(), -1) {
   for (int i : model.steps().revolute) body[i].X.r = model.bodies()[i].r;
 }
 

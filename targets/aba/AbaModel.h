@@ -16,7 +16,6 @@
 // hinge inertia D = IA(2,2) come for free. A free root's engine frame is B itself.
 // Results that leave the engine (q'', energies, station points in G) do not depend on
 // this choice.
-#include <Eigen/Cholesky>
 #include <cstdint>
 #include <vector>
 
@@ -124,7 +123,7 @@ class AbaModel {
   int root_engine_ = -1;
 };
 
-// Per-body scratch of all three algorithms.
+// Per-body scratch of the ABA and its RNEA.
 struct BodyScratch {
   Transform X;                  // X_{i <- parent}; a revolute body's r is its constant joint
                                 // point, set by AbaData's constructor
@@ -134,7 +133,7 @@ struct BodyScratch {
   double g_dot_p_GoEo_G = 0;    // g . p_GoEo_G
   Vec3 w, v;                    // spatial velocity (engine frame)
   Vec3 cw, cv;                  // velocity-product acceleration c_i
-  Inertia IA;                   // articulated (ABA) or composite (CRBA) inertia; the ABA
+  Inertia IA;                   // articulated inertia; the ABA
                                 // leaves it unset for an only_U body
   Vec3 pn, pf;                  // bias force pA: v x* I v - applied force, then the children's pa;
                                 // of an only_U body's pA only pn_z is kept
@@ -160,9 +159,6 @@ class AbaData {
   // Which bodies' R_GE and p_GoEo_G are current in this call, and a walk's scratch.
   std::vector<std::uint8_t> posed;
   std::vector<int> chain;
-  Eigen::MatrixXd M;      // CRBA scratch
-  Eigen::VectorXd h, rhs;
-  Eigen::LLT<Eigen::MatrixXd> llt;
 };
 
 }  // namespace footmbs::aba

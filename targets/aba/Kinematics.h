@@ -1,6 +1,6 @@
 #pragma once
 // Featherstone's first outward pass (positions, velocities, velocity-product
-// accelerations) and the gathering of the loads, shared by the ABA, CRBA and RNEA.
+// accelerations) and the gathering of the loads, shared by the ABA and its RNEA.
 // Defined inline so that aba::forwardDynamics can compile them into its own
 // instruction-set variants (targets/aba/Aba.cpp); every other caller gets the plain copy.
 #include <Eigen/Geometry>

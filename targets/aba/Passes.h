@@ -1,5 +1,5 @@
 #pragma once
-// Pieces shared by the ABA, CRBA and RNEA (internal to targets/aba).
+// Pieces shared by the ABA and its RNEA (internal to targets/aba).
 #include "targets/aba/AbaModel.h"
 #include "targets/aba/EnergyTerms.h"
 #include "targets/aba/Kinematics.h"

@@ -1,7 +1,7 @@
 #pragma once
-// The spatial inertia of a rigid body, a composite body (CRBA) or an articulated body
-// (ABA), I = [A H; H^T M] with A and M symmetric (Featherstone RBDA 2008, 2.62 and 7.2),
-// kept as its 21 independent numbers: A and M as packed upper triangles, H row by row.
+// The spatial inertia of a rigid body or an articulated body (ABA), I = [A H; H^T M]
+// with A and M symmetric (Featherstone RBDA 2008, 2.62 and 7.2), kept as its 21
+// independent numbers: A and M as packed upper triangles, H row by row.
 //
 // Why not Eigen's 6x6 or three 3x3 blocks: moving an inertia to the parent,
 // X^T I X, is most of the ABA's cost (NOTES section 3: about 355 of 590 ns in a
@@ -123,7 +123,8 @@ inline void rotateSymmetric(const Mat3& E, const double S[6], double out[6]) {
 
 }  // namespace detail
 
-// X^T I X added to out (the CRBA's composite step).
+// X^T I X added to out (a leaf's precomputed projection, and pass 2 below a zero axis,
+// which projects nothing out).
 inline void addTransformedInertia(const Transform& X, const Inertia& I, Inertia& out) {
   const Mat3& E = X.E;
   double A1[6], H1[9], M1[6];

@@ -1,4 +1,5 @@
-// The ABA's hot path allocates nothing once AbaModel, AbaData and the result exist.
+// The ABA's hot path allocates nothing once AbaModel, AbaData and the result exist, nor
+// does the CRBA path (targets/crba/) once its CrbaData and result exist.
 // Every global operator new in this executable is counted, so this is a test of its
 // own, without Catch2 (whose reporters allocate).
 #include <atomic>
@@ -9,6 +10,7 @@
 
 #include "generator/compile/Compiler.h"
 #include "targets/aba/Aba.h"
+#include "targets/crba/Crba.h"
 #include "tests/support/RandomTree.h"
 
 namespace {
@@ -45,12 +47,10 @@ namespace {
 
 int failures = 0;
 
-// n calls on prepared states and loads, of forwardDynamics() (full) or accelerations();
-// returns the allocations they made.
-long allocationsOver(const Model& model, bool tissue, int n, bool full = true) {
-  const aba::AbaModel am(model);
-  aba::AbaData ad(am);
-  DynamicsResult out = aba::makeResult(am);
+// n calls of call(state, loading), which returns a q'' entry, on prepared states and
+// loads; returns the allocations they made.
+template <class Call>
+long allocationsIn(const Model& model, bool tissue, int n, Call call) {
   std::mt19937_64 rng(42);
   std::vector<State> states;
   std::vector<Loading> loads;
@@ -60,14 +60,33 @@ long allocationsOver(const Model& model, bool tissue, int n, bool full = true) {
   }
   double sink = 0;
   const long before = g_allocations.load();
-  for (int k = 0; k < n; ++k) {
-    if (full) aba::forwardDynamics(am, ad, states[k % 16], loads[k % 16], out);
-    else aba::accelerations(am, ad, states[k % 16], loads[k % 16], out.qddot);
-    sink += out.qddot[0];
-  }
+  for (int k = 0; k < n; ++k) sink += call(states[k % 16], loads[k % 16]);
   const long made = g_allocations.load() - before;
   if (sink == 12345.678) std::puts("");  // keeps the calls from being optimized away
   return made;
+}
+
+// The ABA's forwardDynamics() (full) or accelerations().
+long allocationsOver(const Model& model, bool tissue, int n, bool full = true) {
+  const aba::AbaModel am(model);
+  aba::AbaData ad(am);
+  DynamicsResult out = aba::makeResult(am);
+  return allocationsIn(model, tissue, n, [&](const State& s, const Loading& l) {
+    if (full) aba::forwardDynamics(am, ad, s, l, out);
+    else aba::accelerations(am, ad, s, l, out.qddot);
+    return out.qddot[0];
+  });
+}
+
+// The same for the CRBA path.
+long crbaAllocationsOver(const Model& model, bool tissue, int n, bool full = true) {
+  crba::CrbaData data(model);
+  DynamicsResult out = crba::makeResult(model);
+  return allocationsIn(model, tissue, n, [&](const State& s, const Loading& l) {
+    if (full) crba::forwardDynamics(model, data, s, l, out);
+    else crba::accelerations(model, data, s, l, out.qddot);
+    return out.qddot[0];
+  });
 }
 
 void expectNone(const char* what, long made) {
@@ -89,6 +108,9 @@ int main() {
   expectNone("Scott & Winter foot, q'' alone, 100000 calls:", allocationsOver(foot, true, 100000, false));
   expectNone("random tree, free base, q'' alone, 100000 calls:",
              allocationsOver(test::randomTree(4, o), false, 100000, false));
+  expectNone("CRBA path, Scott & Winter foot, 10000 calls:", crbaAllocationsOver(foot, true, 10000));
+  expectNone("CRBA path, foot, q'' alone, 10000 calls:", crbaAllocationsOver(foot, true, 10000, false));
+  expectNone("CRBA path, random tree, free base, 10000 calls:", crbaAllocationsOver(test::randomTree(4, o), false, 10000));
   // The counter must see allocations at all, or the zeros above prove nothing.
   const long before = g_allocations.load();
   { const aba::AbaModel am(foot); aba::AbaData ad(am); }

@@ -8,6 +8,7 @@
 
 #include "targets/aba/Aba.h"
 #include "targets/aba/SinCos.h"
+#include "targets/crba/Crba.h"
 
 using namespace footmbs;
 
@@ -45,6 +46,7 @@ TEST_CASE("single pendulum: q'' = -m g l sin q / I_O", "[aba][closed-form]") {
   const Model model = pendulum(Vec3::UnitY(), Vec3(0.1, -0.2, 0.05), m, Vec3(0, 0, l), Icm);
   const aba::AbaModel am(model);
   aba::AbaData ad(am);
+  crba::CrbaData cd(model);
   DynamicsResult out = aba::makeResult(am);
   const double I_O = Icm(1, 1) + m * l * l;
   for (double q : {-3.0, -1.2, -0.3, 0.4, 1.1, 2.9}) {
@@ -57,7 +59,7 @@ TEST_CASE("single pendulum: q'' = -m g l sin q / I_O", "[aba][closed-form]") {
       const double expected = -m * g * l * std::sin(q) / I_O;
       CHECK(closeRel(out.qddot[0], expected, 1e-12));
       CHECK(closeRel(out.hinge_inertia[0], I_O, 1e-12));
-      aba::crbaForwardDynamics(am, ad, s, L, out);
+      crba::forwardDynamics(model, cd, s, L, out);
       CHECK(closeRel(out.qddot[0], expected, 1e-12));
       // T = 1/2 I_O q'^2, V = -m g z_cm with the bob at height l cos q below Jo.
       CHECK(closeRel(aba::kineticEnergy(am, ad, s), 0.5 * I_O * qd * qd, 1e-12));
@@ -128,6 +130,7 @@ TEST_CASE("planar double pendulum: Lagrange's equations", "[aba][closed-form]") 
   model.finalize();
   const aba::AbaModel am(model);
   aba::AbaData ad(am);
+  crba::CrbaData crbaData(model);
   DynamicsResult out = aba::makeResult(am);
   std::mt19937_64 rng(7);
   std::uniform_real_distribution<double> U(-1, 1);
@@ -153,7 +156,7 @@ TEST_CASE("planar double pendulum: Lagrange's equations", "[aba][closed-form]") 
     aba::forwardDynamics(am, ad, s, L, out);
     const double scale = expected.cwiseAbs().maxCoeff();
     CHECK((out.qddot - expected).cwiseAbs().maxCoeff() <= 1e-12 * scale);
-    aba::crbaForwardDynamics(am, ad, s, L, out);
+    crba::forwardDynamics(model, crbaData, s, L, out);
     CHECK((out.qddot - expected).cwiseAbs().maxCoeff() <= 1e-12 * scale);
     // T from the same Lagrangian.
     const double T = 0.5 * (m1 * l1 * l1 + I1) * w1 * w1 + 0.5 * I2 * w2 * w2 +
@@ -161,6 +164,19 @@ TEST_CASE("planar double pendulum: Lagrange's equations", "[aba][closed-form]") 
     CHECK(closeRel(aba::kineticEnergy(am, ad, s), T, 1e-12));
   }
 }
+
+namespace {
+
+// |x - y| in units in the last place of y: relative, so that a small angle's sine is
+// held to the same standard as a large one (an absolute 2^-51 allows thousands of ulp
+// at 1e-3). y = 0 only where x must be 0 too.
+double ulpsFrom(double x, double y) {
+  if (x == y) return 0;
+  const double a = std::abs(y);
+  return std::abs(x - y) / (std::nextafter(a, std::numeric_limits<double>::infinity()) - a);
+}
+
+}  // namespace
 
 TEST_CASE("the engine's sinCos agrees with libm to 2 ulp", "[aba][closed-form]") {
   std::mt19937_64 rng(3);
@@ -170,9 +186,9 @@ TEST_CASE("the engine's sinCos agrees with libm to 2 ulp", "[aba][closed-form]")
     const double x = k % 2 ? 40 * U(rng) : 1e-3 * U(rng) * (k % 7);
     double s, c;
     aba::sinCos(x, s, c);
-    worst = std::max({worst, std::abs(s - std::sin(x)), std::abs(c - std::cos(x))});
+    worst = std::max({worst, ulpsFrom(s, std::sin(x)), ulpsFrom(c, std::cos(x))});
   }
-  CHECK(worst <= 2 * std::numeric_limits<double>::epsilon());
+  CHECK(worst <= 2);
   double s, c;
   aba::sinCos(std::numeric_limits<double>::quiet_NaN(), s, c);
   CHECK((std::isnan(s) && std::isnan(c)));

@@ -1,12 +1,14 @@
-// The ABA against independent paths: CRBA + RNEA (q'' = M^-1 (tau - h)), RNEA's inverse
-// dynamics, and a plain Jacobian reference built straight from the Model (which shares
-// no frame or transform code with the engine).
+// The ABA against independent paths: the CRBA + RNEA path (q'' = M^-1 (tau - h),
+// targets/crba/, built from the Model alone), the ABA-side RNEA's inverse dynamics, and a
+// plain Jacobian reference built straight from the Model (which shares no frame or
+// transform code with either).
 #include <catch2/catch.hpp>
 #include <filesystem>
 #include <iostream>
 
 #include "generator/compile/Compiler.h"
 #include "targets/aba/Aba.h"
+#include "targets/crba/Crba.h"
 #include "tests/support/RandomTree.h"
 
 using namespace footmbs;
@@ -15,27 +17,28 @@ namespace {
 
 struct Worst {
   double aba_vs_crba = 0, rnea = 0;
+  int compared = 0;  // states with something to compare (nv > 0)
 };
 
 // Runs n states and loads on one model; the agreement criteria of the issue.
 void checkPaths(const Model& model, std::mt19937_64& rng, int n, bool tissue, Worst& worst) {
   const aba::AbaModel am(model);
   aba::AbaData ad(am);
-  DynamicsResult fd = aba::makeResult(am), cr = aba::makeResult(am);
+  crba::CrbaData cd(model);
+  DynamicsResult fd = aba::makeResult(am), cr = crba::makeResult(model);
   Eigen::VectorXd tau, M_qdd, qddot;
   Eigen::MatrixXd M;
   for (int k = 0; k < n; ++k) {
     const State s = test::randomState(model, rng);
     const Loading L = tissue ? test::randomTissueLoading(model, s, rng) : test::randomLoading(model, rng);
     aba::forwardDynamics(am, ad, s, L, fd);
-    aba::crbaForwardDynamics(am, ad, s, L, cr);
+    crba::forwardDynamics(model, cd, s, L, cr);
     REQUIRE(aba::allFinite(fd));
     // q'' alone (what bench/ times) is the full call's q'', bit for bit.
     aba::accelerations(am, ad, s, L, qddot);
     CHECK(qddot == fd.qddot);
-    aba::crbaAccelerations(am, ad, s, L, qddot);
-    CHECK(qddot == cr.qddot);
     if (model.nv == 0) continue;  // all welded: nothing moves, nothing to compare
+    ++worst.compared;
     for (int i = 0; i < model.nv; ++i) {
       const double err = std::abs(fd.qddot[i] - cr.qddot[i]) / (1 + std::abs(cr.qddot[i]));
       worst.aba_vs_crba = std::max(worst.aba_vs_crba, err);
@@ -44,7 +47,7 @@ void checkPaths(const Model& model, std::mt19937_64& rng, int n, bool tissue, Wo
     }
     // Inverse dynamics gives back tau, to the precision of the terms that sum into it.
     aba::inverseDynamics(am, ad, s, fd.qddot, L, tau);
-    aba::massMatrix(am, ad, s, M);
+    crba::massMatrix(model, cd, s, M);
     aba::biasForces(am, ad, s, L, M_qdd);
     const double scale = 1 + (M * fd.qddot).cwiseAbs().maxCoeff() + M_qdd.cwiseAbs().maxCoeff();
     const double err = (tau - L.tau).cwiseAbs().maxCoeff() / scale;
@@ -57,8 +60,7 @@ void checkPaths(const Model& model, std::mt19937_64& rng, int n, bool tissue, Wo
 
 TEST_CASE("ABA agrees with CRBA+RNEA over 10,000+ random states on random trees", "[aba][paths]") {
   Worst worst;
-  int states = 0;
-  for (std::uint64_t seed = 1; seed <= 560; ++seed) {
+  for (std::uint64_t seed = 1; seed <= 580; ++seed) {
     std::mt19937_64 rng(seed * 7919);
     test::RandomTreeOptions o;
     o.bodies = 1 + static_cast<int>(rng() % 20);
@@ -66,11 +68,11 @@ TEST_CASE("ABA agrees with CRBA+RNEA over 10,000+ random states on random trees"
     const Model model = test::randomTree(seed, o);
     checkPaths(model, rng, 15, false, worst);
     checkPaths(model, rng, 3, true, worst);
-    states += 18;
   }
-  std::cout << "ABA vs CRBA over " << states << " states: worst |dq''|/(1+|q''|) = " << worst.aba_vs_crba
+  std::cout << "ABA vs CRBA over " << worst.compared << " states: worst |dq''|/(1+|q''|) = " << worst.aba_vs_crba
             << "; RNEA round trip worst " << worst.rnea << "\n";
-  CHECK(states >= 10000);
+  // The states that moved: a fully welded tree has none, and is skipped above.
+  CHECK(worst.compared >= 10000);
 }
 
 TEST_CASE("ABA agrees with CRBA+RNEA on the compiled Scott & Winter foot", "[aba][paths][scott-winter]") {
@@ -117,6 +119,7 @@ void naiveJacobian(const Model& m, const std::vector<test::Pose>& P, int b, cons
 TEST_CASE("engine frames agree with a plain Jacobian reference built from the Model", "[aba][paths][frames]") {
   // M = sum m Jv^T Jv + Jw^T I_G Jw, T = 1/2 q'^T M q', and at q' = 0 the loads alone set
   // q'' = M^-1 (tau - K (q - q_rest) + sum J^T f). Station points come from Rodrigues.
+  // Both our paths, the ABA and the CRBA (whose M is the one compared).
   for (std::uint64_t seed = 1; seed <= 60; ++seed) {
     test::RandomTreeOptions o;
     o.bodies = 1 + static_cast<int>(seed % 12);
@@ -124,7 +127,8 @@ TEST_CASE("engine frames agree with a plain Jacobian reference built from the Mo
     const Model m = test::randomTree(1000 + seed, o);
     const aba::AbaModel am(m);
     aba::AbaData ad(am);
-    DynamicsResult out = aba::makeResult(am);
+    crba::CrbaData cd(m);
+    DynamicsResult out = aba::makeResult(am), cr = crba::makeResult(m);
     std::mt19937_64 rng(seed);
     for (int k = 0; k < 10; ++k) {
       State s = test::randomState(m, rng);
@@ -151,6 +155,9 @@ TEST_CASE("engine frames agree with a plain Jacobian reference built from the Mo
         aba::stationKinematics(am, ad, s, f.body, f.p_BoS_B, pe, ve);
         CHECK((pe - p).norm() <= 1e-14);
         CHECK((ve - Jv * s.v).norm() <= 1e-12 * (1 + ve.norm()));
+        crba::stationKinematics(m, cd, s, f.body, f.p_BoS_B, pe, ve);
+        CHECK((pe - p).norm() <= 1e-14);
+        CHECK((ve - Jv * s.v).norm() <= 1e-12 * (1 + ve.norm()));
       }
       naiveJacobian(m, P, 0, P[0].p_GoBo_G, Jv, Jw);
       Q += Jw.transpose() * L.base_moment_G + Jv.transpose() * L.base_force_G;
@@ -160,16 +167,22 @@ TEST_CASE("engine frames agree with a plain Jacobian reference built from the Mo
           Vref += 0.5 * j.stiffness * std::pow(s.q[j.q_index] - j.q_rest, 2);
         }
       Eigen::MatrixXd M;
-      aba::massMatrix(am, ad, s, M);
+      crba::massMatrix(m, cd, s, M);
       const double Mscale = Mref.cwiseAbs().maxCoeff();
       CHECK((M - Mref).cwiseAbs().maxCoeff() <= 1e-13 * Mscale);
-      const double T = aba::kineticEnergy(am, ad, s);
-      CHECK(std::abs(T - 0.5 * s.v.dot(Mref * s.v)) <= 1e-12 * T);
+      const double Tref = 0.5 * s.v.dot(Mref * s.v);
+      CHECK(std::abs(aba::kineticEnergy(am, ad, s) - Tref) <= 1e-12 * Tref);
+      CHECK(std::abs(crba::kineticEnergy(m, cd, s) - Tref) <= 1e-12 * Tref);
       CHECK(std::abs(aba::potentialEnergy(am, ad, s, L) - Vref) <= 1e-12 * (1 + std::abs(Vref)));
+      CHECK(std::abs(crba::potentialEnergy(m, cd, s, L) - Vref) <= 1e-12 * (1 + std::abs(Vref)));
       s.v.setZero();
       aba::forwardDynamics(am, ad, s, L, out);
+      crba::forwardDynamics(m, cd, s, L, cr);
       const Eigen::VectorXd qdd = Mref.ldlt().solve(Q);
-      for (int i = 0; i < m.nv; ++i) CHECK(std::abs(out.qddot[i] - qdd[i]) <= 1e-9 * (1 + std::abs(qdd[i])));
+      for (int i = 0; i < m.nv; ++i) {
+        CHECK(std::abs(out.qddot[i] - qdd[i]) <= 1e-9 * (1 + std::abs(qdd[i])));
+        CHECK(std::abs(cr.qddot[i] - qdd[i]) <= 1e-9 * (1 + std::abs(qdd[i])));
+      }
     }
   }
 }
@@ -212,10 +225,12 @@ TEST_CASE("a prescribed base motion equals the free base moving that way", "[aba
       for (int i = 0; i < welded.nv; ++i)
         CHECK(std::abs(rw.qddot[i] - rf.qddot[6 + i]) <= 1e-9 * (1 + std::abs(rf.qddot[6 + i])));
       CHECK(std::abs(rw.kinetic_energy - rf.kinetic_energy) <= 1e-12 * rf.kinetic_energy);
-      DynamicsResult cr = aba::makeResult(aw);
-      aba::crbaForwardDynamics(aw, dw, sw, Lw, cr);
+      crba::CrbaData cw(welded);
+      DynamicsResult cr = crba::makeResult(welded);
+      crba::forwardDynamics(welded, cw, sw, Lw, cr);
       for (int i = 0; i < welded.nv; ++i)
         CHECK(std::abs(cr.qddot[i] - rf.qddot[6 + i]) <= 1e-9 * (1 + std::abs(rf.qddot[6 + i])));
+      CHECK(std::abs(cr.kinetic_energy - rf.kinetic_energy) <= 1e-12 * rf.kinetic_energy);
     }
   }
 }

@@ -3,6 +3,7 @@
 #include <Eigen/Geometry>
 
 #include "targets/aba/Aba.h"
+#include "targets/crba/Crba.h"
 #include "tests/support/RandomTree.h"
 
 using namespace footmbs;
@@ -28,7 +29,8 @@ Model chain(double tipMass, const Vec3& tipAxis, bool degenerate) {
   return m;
 }
 
-// Both engines must flag the model's trouble at joint 1: D = 0 there, q'' not finite.
+// Both our paths must flag the model's trouble at joint 1: the ABA with D = 0 there, and
+// both with a q'' that is not finite.
 void expectTroubleAtTip(const Model& m, std::uint64_t seed) {
   const aba::AbaModel am(m);
   aba::AbaData ad(am);
@@ -38,8 +40,10 @@ void expectTroubleAtTip(const Model& m, std::uint64_t seed) {
   aba::forwardDynamics(am, ad, s, Loading::gravityOnly(m), out);
   CHECK(out.hinge_inertia[1] == 0.0);
   CHECK_FALSE(aba::allFinite(out));
-  aba::crbaForwardDynamics(am, ad, s, Loading::gravityOnly(m), out);
-  CHECK_FALSE(aba::allFinite(out));
+  crba::CrbaData cd(m);
+  DynamicsResult cr = crba::makeResult(m);
+  crba::forwardDynamics(m, cd, s, Loading::gravityOnly(m), cr);
+  CHECK_FALSE(aba::allFinite(cr));
 }
 
 }  // namespace

@@ -1,6 +1,6 @@
 // Every instruction-set build of the ABA that this CPU runs (targets/aba/CpuVariants.h),
 // not only the one forwardDynamics() picks: each against the CRBA + RNEA path, which
-// shares no pass-2 or pass-3 code with it, and against the other builds.
+// shares no code with it (targets/crba/Crba.h), and against the other builds.
 #include <catch2/catch.hpp>
 #include <algorithm>
 #include <iostream>
@@ -9,6 +9,7 @@
 #include "generator/compile/Compiler.h"
 #include "targets/aba/Aba.h"
 #include "targets/aba/CpuVariants.h"
+#include "targets/crba/Crba.h"
 #include "tests/support/RandomTree.h"
 
 using namespace footmbs;
@@ -24,12 +25,13 @@ void checkBuilds(const Model& model, std::mt19937_64& rng, int n, bool tissue, s
   const auto& builds = aba::cpuVariants();
   const aba::AbaModel am(model);
   aba::AbaData ad(am);
-  DynamicsResult first = aba::makeResult(am), r = aba::makeResult(am), cr = aba::makeResult(am);
+  crba::CrbaData cd(model);
+  DynamicsResult first = aba::makeResult(am), r = aba::makeResult(am), cr = crba::makeResult(model);
   Eigen::VectorXd qddot;  // accelerationsOn() sizes it
   for (int k = 0; k < n; ++k) {
     const State s = test::randomState(model, rng);
     const Loading L = tissue ? test::randomTissueLoading(model, s, rng) : test::randomLoading(model, rng);
-    aba::crbaForwardDynamics(am, ad, s, L, cr);
+    crba::forwardDynamics(model, cd, s, L, cr);
     for (std::size_t b = 0; b < builds.size(); ++b) {
       aba::forwardDynamicsOn(builds[b], am, ad, s, L, b == 0 ? first : r);
       const DynamicsResult& out = b == 0 ? first : r;

@@ -3,13 +3,14 @@
 // error is emulated by building the ABA from a perturbed copy of the default foot (or
 // handing it a perturbed state or loading), while the CRBA path gets the true ones.
 //
-// Against the old CRBA/RNEA (aba::crbaForwardDynamics, since removed), which
-// ran on the ABA's own AbaModel, kinematics() and gatherLoads(), every model
-// perturbation below went into both paths through the one AbaModel, so the two agreed to
-// rounding and each "caught" check below failed; this was run once, before the old path
-// was removed. The state and loading perturbations stand for errors in the ABA's angle
-// kinematics and station placement (sinCos, AbaModel::stationInEngine), which the old
-// path shared too; handing them in as inputs is only how this test injects them.
+// Against the old CRBA/RNEA (aba::crbaForwardDynamics, since removed), which ran on the
+// ABA's own AbaModel, kinematics() and gatherLoads(), every model perturbation below went
+// into both paths through the one AbaModel, so the two agreed to rounding and each of
+// their "caught" checks failed (11 of 11; run once, before the old path was removed).
+// The state and loading perturbations stand for errors in the ABA's angle kinematics and
+// station placement (sinCos, AbaModel::stationInEngine), which the old path shared as
+// well; handing them in as inputs is only how this test injects them, so against the
+// old path these two would have passed without showing what they stand for.
 #include <Eigen/Geometry>
 #include <catch2/catch.hpp>
 #include <functional>

@@ -6,6 +6,7 @@
 
 #include "generator/compile/Compiler.h"
 #include "targets/aba/Aba.h"
+#include "targets/crba/Crba.h"
 #include "targets/simbody/SimbodyEngine.h"
 #include "tests/support/Cli.h"
 #include "tests/support/RandomTree.h"
@@ -18,7 +19,19 @@ namespace {
 struct Worst {
   double qddot = 0, energy = 0, hinge = 0, tau = 0, mass = 0;
   int states = 0;
+  int compared = 0;      // states with something to compare (nv > 0)
+  int tissue_acts = 0;   // states whose q'' the tissue changed (ABA without it)
+  int base_acts = 0;     // states whose q'' a prescribed base motion changed
 };
+
+// Whether `off` (the loading less one of its loads) changes the ABA's q'' beyond rounding.
+bool changes(const aba::AbaModel& am, aba::AbaData& ad, const State& st, const Loading& off, const DynamicsResult& on) {
+  DynamicsResult r = aba::makeResult(am);
+  aba::forwardDynamics(am, ad, st, off, r);
+  for (int i = 0; i < r.qddot.size(); ++i)
+    if (std::abs(r.qddot[i] - on.qddot[i]) > 1e-6 * (1 + std::abs(on.qddot[i]))) return true;
+  return false;
+}
 
 double rel(double a, double b) { return std::abs(a - b) / (1 + std::abs(b)); }
 // Largest |entry|, 0 for an empty vector or matrix (a fully welded model).
@@ -30,6 +43,7 @@ double maxAbs(const T& x) {
 void crossCheck(const Model& model, std::mt19937_64& rng, int n, bool tissue, Worst& worst) {
   const aba::AbaModel am(model);
   aba::AbaData ad(am);
+  crba::CrbaData cd(model);
   sim::SimbodyEngine se(model);
   DynamicsResult a = aba::makeResult(am), s;
   Eigen::VectorXd tauRnea, qddot;
@@ -43,6 +57,17 @@ void crossCheck(const Model& model, std::mt19937_64& rng, int n, bool tissue, Wo
     se.accelerations(st, L, qddot);  // q'' alone, as bench/ times it: the same u'
     CHECK(qddot == s.qddot);
     ++worst.states;
+    worst.compared += model.nv > 0;
+    if (L.tissue.enabled) {
+      Loading off = L;
+      off.tissue.enabled = false;
+      worst.tissue_acts += changes(am, ad, st, off, a);
+    }
+    if (L.base_motion.prescribed) {
+      Loading off = L;
+      off.base_motion.prescribed = false;
+      worst.base_acts += changes(am, ad, st, off, a);
+    }
     for (int i = 0; i < model.nv; ++i) {
       const double e = rel(a.qddot[i], s.qddot[i]);
       worst.qddot = std::max(worst.qddot, e);
@@ -79,7 +104,7 @@ void crossCheck(const Model& model, std::mt19937_64& rng, int n, bool tissue, Wo
     if (eR > 1e-12 || eS > 1e-12)
       FAIL_CHECK(model.name << " state " << k << ": tau off by " << eR << " (RNEA) " << eS << " (Simbody vs RNEA)");
     if (k % 10 == 0 && model.nv > 0) {
-      aba::massMatrix(am, ad, st, Mcrba);
+      crba::massMatrix(model, cd, st, Mcrba);
       const double eM = (Msim - Mcrba).cwiseAbs().maxCoeff() / Mcrba.cwiseAbs().maxCoeff();
       worst.mass = std::max(worst.mass, eM);
       if (eM > 1e-12) FAIL_CHECK(model.name << " state " << k << ": Simbody's M and CRBA's differ by " << eM);
@@ -88,7 +113,8 @@ void crossCheck(const Model& model, std::mt19937_64& rng, int n, bool tissue, Wo
 }
 
 void report(const char* what, const Worst& w) {
-  std::cout << what << ": " << w.states << " states; worst qddot " << w.qddot << ", energy " << w.energy
+  std::cout << what << ": " << w.states << " states (" << w.compared << " with speeds, the tissue acting in "
+            << w.tissue_acts << ", a base motion in " << w.base_acts << "); worst qddot " << w.qddot << ", energy " << w.energy
             << ", hinge inertia " << w.hinge << ", tau " << w.tau << ", M " << w.mass << "\n";
 }
 
@@ -102,29 +128,32 @@ TEST_CASE("Scott & Winter model: ABA and Simbody agree on random states and load
   crossCheck(model, rng, 3000, false, w);
   crossCheck(model, rng, 3000, true, w);
   report("Scott & Winter", w);
-  CHECK(w.states == 6000);
+  // The second half's sole tissue loads the foot (its sites pressed in by 0 to 0.9 of
+  // their thickness or lifted clear): q'' must change in nearly all of those states.
+  CHECK(w.tissue_acts >= 2900);
 }
 
 TEST_CASE("random trees: ABA and Simbody agree over 10,000 random states and loads") {
   Worst w;
-  int trees = 0, free = 0, welded = 0;
+  int free = 0, welded = 0;
   for (std::uint64_t seed = 1001; seed <= 1400; ++seed) {
     std::mt19937_64 rng(seed * 104729);
     test::RandomTreeOptions o;
     o.bodies = 1 + static_cast<int>(rng() % 20);
     o.free_base = seed % 3 == 0;
     const Model model = test::randomTree(seed, o);
-    ++trees;
     free += o.free_base;
     welded += model.joints[model.bodies[0].parent_joint].type == JointType::Weld;
     crossCheck(model, rng, 15, false, w);
     crossCheck(model, rng, 15, true, w);
   }
   report("random trees", w);
-  CHECK(w.states >= 10000);
+  // Of them, the states that move at all (a fully welded tree has nothing to compare).
+  CHECK(w.compared >= 10000);
   CHECK(free > 0);
   CHECK(welded > 0);
-  CHECK(trees == 400);
+  // A prescribed base motion, drawn half the time on a welded root, must reach q''.
+  CHECK(w.base_acts >= 1000);
 }
 
 TEST_CASE("massless terminal body on a revolute joint: neither engine crashes, both show it") {

@@ -7,6 +7,7 @@
 #include "generator/compile/Compiler.h"
 #include "generator/model/ModelJson.h"
 #include "targets/aba/Aba.h"
+#include "targets/crba/Crba.h"
 #include "targets/simbody/SimbodyEngine.h"
 #include "tests/support/Cli.h"
 #include "tests/support/RandomTree.h"
@@ -85,9 +86,10 @@ TEST_CASE("footmbs dynamics prints each engine's result for a user's STATE file"
   L.station_forces.push_back(sf);
   const aba::AbaModel am(m);
   aba::AbaData ad(am);
-  DynamicsResult ra = aba::makeResult(am), rc = aba::makeResult(am), rs;
+  crba::CrbaData cd(m);
+  DynamicsResult ra = aba::makeResult(am), rc = crba::makeResult(m), rs;
   aba::forwardDynamics(am, ad, s, L, ra);
-  aba::crbaForwardDynamics(am, ad, s, L, rc);
+  crba::forwardDynamics(m, cd, s, L, rc);
   sim::SimbodyEngine(m).forward(s, L, rs);
 
   const CliRun run = runCli("dynamics " + shellQuote(model) + " --state " + shellQuote(dir + "/state.json"));

@@ -6,7 +6,7 @@ if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
 endif()
 
 add_library(fmbs_fuzz_readers STATIC Readers.cpp)
-target_link_libraries(fmbs_fuzz_readers PUBLIC fmbs_generator fmbs_loads fmbs_aba)
+target_link_libraries(fmbs_fuzz_readers PUBLIC fmbs_generator fmbs_loads fmbs_aba fmbs_crba)
 
 foreach(reader Anatomy Model Loads Mot State)
   string(TOLOWER ${reader} name)

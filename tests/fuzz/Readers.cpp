@@ -14,6 +14,7 @@
 #include "loads/src/StanceLoads.h"
 #include "targets/aba/Aba.h"
 #include "targets/common/StateFile.h"
+#include "targets/crba/Crba.h"
 
 namespace footmbs::fuzz {
 
@@ -101,7 +102,8 @@ void runState(const std::string& text) {
     aba::AbaData ad(am);
     DynamicsResult r = aba::makeResult(am);
     aba::forwardDynamics(am, ad, in.state, in.loading, r);
-    aba::crbaForwardDynamics(am, ad, in.state, in.loading, r);
+    crba::CrbaData cd(m);
+    crba::forwardDynamics(m, cd, in.state, in.loading, r);
   }
 }
 
