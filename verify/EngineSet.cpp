@@ -3,6 +3,7 @@
 #include <limits>
 #include <stdexcept>
 
+#include "targets/crba/Crba.h"
 #include "targets/simbody/SimbodyEngine.h"
 
 namespace footmbs::verify {
@@ -16,7 +17,7 @@ const char* engineName(int e) {
   return "?";
 }
 
-EngineSet::EngineSet(const Model& model) : model_(model), abaModel_(model), abaData_(abaModel_) {
+EngineSet::EngineSet(const Model& model) : model_(model), abaModel_(model), abaData_(abaModel_), crbaData_(model) {
   // Simbody refuses some faulty models outright (a zero axis cannot become a UnitVec3);
   // that is a finding, not a crash, and the other two paths still run.
   try {
@@ -31,7 +32,7 @@ EngineSet::~EngineSet() = default;
 void EngineSet::runOne(int engine, const State& s, const Loading& l, DynamicsResult& out) {
   switch (engine) {
     case kAba: aba::forwardDynamics(abaModel_, abaData_, s, l, out); break;
-    case kCrba: aba::crbaForwardDynamics(abaModel_, abaData_, s, l, out); break;
+    case kCrba: crba::forwardDynamics(model_, crbaData_, s, l, out); break;
     case kSimbody:
       if (!simbody_) break;
       // Simbody refuses a non-finite state (and throws from inside realize); for the
@@ -50,7 +51,7 @@ void EngineSet::runOne(int engine, const State& s, const Loading& l, DynamicsRes
 void EngineSet::accelerations(int engine, const State& s, const Loading& l, Eigen::VectorXd& qddot) {
   switch (engine) {
     case kAba: aba::accelerations(abaModel_, abaData_, s, l, qddot); return;
-    case kCrba: aba::crbaAccelerations(abaModel_, abaData_, s, l, qddot); return;
+    case kCrba: crba::accelerations(model_, crbaData_, s, l, qddot); return;
     case kSimbody:
       try {
         if (!simbody_ || !s.q.allFinite() || !s.v.allFinite()) throw std::domain_error("non-finite state");
@@ -66,11 +67,7 @@ void EngineSet::inverseDynamics(int engine, const State& s, const Eigen::VectorX
                                 Eigen::VectorXd& tau) {
   switch (engine) {
     case kAba: aba::inverseDynamics(abaModel_, abaData_, s, qddot, l, tau); return;
-    case kCrba:
-      aba::massMatrix(abaModel_, abaData_, s, M_);
-      aba::biasForces(abaModel_, abaData_, s, l, h_);
-      tau = M_ * qddot + h_;
-      return;
+    case kCrba: crba::inverseDynamics(model_, crbaData_, s, qddot, l, tau); return;
     case kSimbody:
       tau.setConstant(model_.nv, std::numeric_limits<double>::quiet_NaN());
       if (!simbody_) return;
@@ -85,7 +82,7 @@ void EngineSet::inverseDynamics(int engine, const State& s, const Eigen::VectorX
 }
 
 const Eigen::MatrixXd& EngineSet::massMatrix(const State& s) {
-  aba::massMatrix(abaModel_, abaData_, s, M_);
+  crba::massMatrix(model_, crbaData_, s, M_);
   return M_;
 }
 

@@ -7,6 +7,7 @@
 
 #include "targets/aba/Aba.h"
 #include "targets/common/Loading.h"
+#include "targets/crba/CrbaData.h"
 
 namespace footmbs::sim {
 class SimbodyEngine;
@@ -36,8 +37,8 @@ public:
 
   // Engine e's own inverse dynamics: the generalized forces that give `qddot` at `s`
   // under the loads of `l` other than its tau (ABA side: our RNEA on the ABA's frames;
-  // CRBA path: M qddot + h; Simbody: calcResidualForceIgnoringConstraints). NaN where
-  // the engine cannot evaluate the state.
+  // CRBA path: its own RNEA on the Model; Simbody: calcResidualForceIgnoringConstraints).
+  // NaN where the engine cannot evaluate the state.
   void inverseDynamics(int engine, const State& s, const Eigen::VectorXd& qddot, const Loading& l,
                        Eigen::VectorXd& tau);
 
@@ -52,10 +53,10 @@ private:
   const Model& model_;
   aba::AbaModel abaModel_;
   aba::AbaData abaData_;
+  crba::CrbaData crbaData_;
   std::unique_ptr<sim::SimbodyEngine> simbody_;
   std::string simbodyError_;
   Eigen::MatrixXd M_;
-  Eigen::VectorXd h_;
 };
 
 }  // namespace footmbs::verify

@@ -10,6 +10,7 @@
 #include "generator/model/Geometry.h"
 #include "loads/src/StanceLoads.h"
 #include "targets/aba/Aba.h"
+#include "targets/crba/Crba.h"
 #include "verify/Plausibility.h"
 
 namespace footmbs::verify {
@@ -167,7 +168,8 @@ void checkHingeAndConditioning(const Model& m, const Locator& loc, const Setting
   none.joint_springs = false;
 
   Eigen::MatrixXd M(m.nv, m.nv);
-  aba::massMatrix(am, ad, st, M);
+  crba::CrbaData cd(m);
+  crba::massMatrix(m, cd, st, M);
   // The scale is an inertia (kg m^2): a free base's translational diagonal is a mass.
   r.inertia_scale = 0;
   for (const Joint& j : m.joints) {
