@@ -105,7 +105,7 @@ PowerResidual powerResidual(EngineSet& es, int engine, const State& s, const Loa
   PowerResidual r;
   // Richardson: the central difference's h^2 term cancels, leaving O(h^4).
   r.dEdt = (4 * centralDifference(h) - centralDifference(2 * h)) / 3;
-  r.power = aba::mechanicalPower(es.abaModel(), es.abaData(), s, l);
+  r.power = es.mechanicalPower(engine, s, l);
   r.scale = powerScale(es, s, l);
   r.rel = relativeDifference(r.dEdt, r.power, r.scale);
   return r;

@@ -31,7 +31,8 @@ struct PowerResidual {
   double rel = 0;   // |dE/dt - P| / scale
 };
 // dE/dt of engine e's own trajectory by a central difference of RK4 steps of +-h and
-// +-2h, Richardson-extrapolated (error O(h^4)), against P from the ABA's mechanicalPower.
+// +-2h, Richardson-extrapolated (error O(h^4)), against P by the engine's own kinematics
+// (EngineSet::mechanicalPower).
 PowerResidual powerResidual(EngineSet& es, int engine, const State& s, const Loading& l, double h);
 
 struct PowerBalance {

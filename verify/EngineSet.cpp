@@ -81,6 +81,10 @@ void EngineSet::inverseDynamics(int engine, const State& s, const Eigen::VectorX
   }
 }
 
+double EngineSet::mechanicalPower(int engine, const State& s, const Loading& l) {
+  return engine == kAba ? aba::mechanicalPower(abaModel_, abaData_, s, l) : crba::mechanicalPower(model_, crbaData_, s, l);
+}
+
 const Eigen::MatrixXd& EngineSet::massMatrix(const State& s) {
   crba::massMatrix(model_, crbaData_, s, M_);
   return M_;

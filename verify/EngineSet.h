@@ -42,6 +42,10 @@ public:
   void inverseDynamics(int engine, const State& s, const Eigen::VectorXd& qddot, const Loading& l,
                        Eigen::VectorXd& tau);
 
+  // The power of the non-conservative loads at a state, by engine e's own kinematics
+  // (Simbody has none of its own to give: it takes the CRBA path's, built from the Model).
+  double mechanicalPower(int engine, const State& s, const Loading& l);
+
   // The joint-space mass matrix M(q) from the CRBA path.
   const Eigen::MatrixXd& massMatrix(const State& s);
 

@@ -47,6 +47,6 @@ TEST_CASE("sound corpus: sixty feet within human variation verify clean") {
   }
   CHECK(clean == static_cast<int>(members));
   // Every agreement criterion stays far from its tolerance on every foot.
-  INFO("smallest margin " << worstMargin << " (" << worstWhat << ")");
+  WARN("sound corpus: smallest margin " << worstMargin << " (" << worstWhat << ")");
   CHECK(worstMargin > 10);
 }
