@@ -113,14 +113,36 @@ void checkCylinderLengths(const Model& m, const Locator& loc, const Settings& s,
     }
 }
 
+// The vertical extent (z of B, down) of a body's parts at q = 0: [top, bottom].
+std::pair<double, double> verticalExtent(const Body& b) {
+  double top = INFINITY, bottom = -INFINITY;
+  for (const Part& p : b.parts) {
+    double half = 0;
+    if (p.kind == "cuboid")
+      for (int k = 0; k < 3; ++k) half += std::abs(p.R_BP(2, k)) * 0.5 * p.size[k];
+    else if (p.kind == "hollow_cylinder") {
+      const double az = std::abs(p.R_BP(2, 0));
+      half = az * 0.5 * p.size[0] + std::sqrt(std::max(0.0, 1 - az * az)) * p.size[1];
+    }
+    top = std::min(top, p.p_BoPcm_B.z() - half);
+    bottom = std::max(bottom, p.p_BoPcm_B.z() + half);
+  }
+  return {top, bottom};
+}
+
 void checkSites(const Model& m, const Locator& loc, const Settings& s, std::vector<Finding>& out) {
   for (const ContactSite& site : m.sites) {
     const Body& b = m.bodies[site.body];
-    // z of G points down: a plantar site lies below (z greater than) its segment's centre.
-    if (b.mass > 0 && site.p_BoS_B.z() < b.p_BoBcm_B.z()) {
+    // z of G points down. A site under the sole lies below its segment's top quarter: a
+    // site on a bone's axis (the thesis's metatarsal heads) sits at the middle, so the
+    // line is drawn half-way between the centre of mass and the top.
+    const auto [top, bottom] = verticalExtent(b);
+    const double limit = b.p_BoBcm_B.z() - 0.25 * (bottom - top);
+    if (b.mass > 0 && std::isfinite(top) && site.p_BoS_B.z() < limit) {
       Finding f{"site-not-plantar", Severity::Error, "", b.name, "site " + site.name, loc.site(site, "p_BoS_B"), loc.input()};
       f.message = "contact site " + site.name + " lies " + fmt(b.p_BoBcm_B.z() - site.p_BoS_B.z()) +
-                  " m above the centre of mass of " + b.name + " in the reference posture: on the dorsal side, not under the sole";
+                  " m above the centre of mass of " + b.name + ", in the top quarter of its " + fmt(bottom - top) +
+                  " m height in the reference posture: on the dorsal side, not under the sole";
       f.cause = "the site's height has the wrong sign (z of G points down) or the point is another one";
       f.fix = "check the vertical coordinate of the site's point";
       f.evidence = {{"height_above_com", b.p_BoBcm_B.z() - site.p_BoS_B.z()}};

@@ -305,9 +305,10 @@ TEST_CASE("corpus: a cylinder's length typed in mm as if in cm") {
 TEST_CASE("corpus: a contact site on the dorsal side (its height's sign flipped)") {
   const std::string dir = scratchDir("corpus-dorsal");
   Json a = defaultAnatomy();
-  // The heel point 5 cm up instead of on the ground: above the calcaneus's centre.
+  // The heel point 6.5 cm up instead of on the ground: on top of the calcaneus, whose
+  // centre is 3.3 cm up and whose top about 5.5 cm.
   for (auto& p : a["points"])
-    if (p["name"] == "heel") p["at"]["xyz"] = Json::array({-4.5, 0, -5.0});
+    if (p["name"] == "heel") p["at"]["xyz"] = Json::array({-4.5, 0, -6.5});
   const VerifyRun r = runVerify(write(dir, "dorsal.json", a), "dorsal", kQuick);
   const auto f = expectFault(r, "site-not-plantar");
   REQUIRE(f.size() == 1);
