@@ -88,7 +88,7 @@ TEST_CASE("default report: GFM tables, figures, and the numbers of results.json"
   // The model tables carry the compiled masses.
   const auto talus = rowCells(md, "talus", "TC");
   REQUIRE(talus.size() > 3);
-  CHECK(std::stod(talus[2]) == Approx(0.132).margin(5e-5));
+  CHECK(std::stod(talus[2]) == Approx(0.132).epsilon(0).margin(5e-5));
 }
 
 TEST_CASE("thesis report: the verdict states the cause of the explosion") {
