@@ -66,7 +66,7 @@ set_tests_properties(test_verify PROPERTIES COST 1000)
 # Sixty sound feet through the whole verifier: a program of its own so that ctest runs it
 # beside the others.
 footmbs_test(test_verify_sound SOURCES verify/test_verify_sound.cpp LIBS fmbs_common)
-footmbs_test(test_balance SOURCES verify/test_balance.cpp verify/test_random_states.cpp LIBS fmbs_verify fmbs_generator)
+footmbs_test(test_balance SOURCES verify/test_balance.cpp verify/test_random_states.cpp verify/test_pieces.cpp LIBS fmbs_verify fmbs_generator)
 # The binary as a tool (issue 21): --version and the build in results.json, and where it
 # finds its data. Installing and packaging are scripts/package-test's (they need root).
 footmbs_test(test_cli SOURCES cli/test_version.cpp cli/test_data_dir.cpp LIBS fmbs_common)

@@ -55,6 +55,30 @@ void Agreement::add(const DynamicsResult out[kEngines], double at, const Eigen::
   }
 }
 
+void Agreement::append(const Agreement& later) {
+  count_ += later.count_;
+  for (int i = 0; i < m_.nv; ++i) {
+    JointAgreement& a = joints_[i];
+    const JointAgreement& b = later.joints_[i];
+    a.measured = a.measured || b.measured;
+    for (int e = 0; e < kEngines; ++e) {
+      if (b.non_finite[e] && !a.non_finite[e]) a.first_non_finite_at[e] = b.first_non_finite_at[e];
+      a.non_finite[e] = a.non_finite[e] || b.non_finite[e];
+      // Strictly larger, as in add(): on a tie the earlier position stays.
+      if (b.max_abs[e] > a.max_abs[e]) {
+        a.max_abs[e] = b.max_abs[e];
+        if (e == kAba) a.peak_at = b.peak_at;
+      }
+      a.max_abs_diff[e] = std::max(a.max_abs_diff[e], b.max_abs_diff[e]);
+      if (b.max_rel_diff[e] > a.max_rel_diff[e]) {
+        a.max_rel_diff[e] = b.max_rel_diff[e];
+        a.worst_at[e] = b.worst_at[e];
+        a.scale_at_worst[e] = b.scale_at_worst[e];
+      }
+    }
+  }
+}
+
 bool Agreement::passes(double tolSimbody, double tolCrba) const {
   if (!haveSimbody_) return false;
   for (const JointAgreement& ja : joints_) {

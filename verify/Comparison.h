@@ -34,6 +34,9 @@ public:
   // Adds one evaluation at position `at`; scale[i] is the size of the terms of
   // coordinate i (>= 0).
   void add(const DynamicsResult out[kEngines], double at, const Eigen::VectorXd& scale);
+  // The evaluations of `later` (of the same model), added after this one's: the result
+  // is the one a single Agreement would hold after all of them, in that order.
+  void append(const Agreement& later);
 
   bool passes(double tolSimbody, double tolCrba) const;
   // The ABA against the CRBA path alone (what can be said when Simbody is missing).

@@ -270,7 +270,7 @@ EngineSimulation simulateEngine(EngineSet& es, int e, const State& s0, const Set
     if (!sim.pass) {
       sim.reference = {{"skipped", "the fixed-step simulations already failed"}};
     } else try {
-      sim.reference_q = es.simbody()->simulate(s0, l, st.sim_duration, st.sim_step, st.reference_accuracy).q;
+      sim.reference_q = es.simbody()->simulate(s0, l, st.sim_duration, st.sim_step, st.reference_accuracy, false).q;
       sim.reference = {{"integrator", "Simbody RungeKuttaMersonIntegrator, accuracy " + formatNumber(st.reference_accuracy)}};
     } catch (const std::exception& ex) {
       sim.reference = {{"error", ex.what()}};

@@ -32,6 +32,26 @@ void MujocoColumn::add(const DynamicsResult& aba, const DynamicsResult& mj, doub
   eV_ = std::max(eV_, relativeDifference(mj.potential_energy, aba.potential_energy, Vs));
 }
 
+void MujocoColumn::append(const MujocoColumn& later) {
+  if (!applicable()) return;
+  count_ += later.count_;
+  for (std::size_t i = 0; i < joints_.size(); ++i) {
+    Coordinate& a = joints_[i];
+    const Coordinate& b = later.joints_[i];
+    if (b.non_finite && !a.non_finite) a.first_non_finite_at = b.first_non_finite_at;
+    a.non_finite = a.non_finite || b.non_finite;
+    a.max_abs_diff = std::max(a.max_abs_diff, b.max_abs_diff);
+    if (b.max_rel_diff > a.max_rel_diff) {
+      a.max_rel_diff = b.max_rel_diff;
+      a.worst_at = b.worst_at;
+      a.scale_at_worst = b.scale_at_worst;
+    }
+  }
+  eT_ = std::max(eT_, later.eT_);
+  eV_ = std::max(eV_, later.eV_);
+  why_ = later.why_;
+}
+
 Json MujocoColumn::coordinateJson(int v, double tol) const {
   if (!applicable() || count_ == 0) return Json{{"applicable", false}, {"reason", why_}};
   const Coordinate& c = joints_[v];

@@ -22,6 +22,9 @@ public:
   // One state: the ABA's result, MuJoCo's, and the state's term scales.
   void add(const DynamicsResult& aba, const DynamicsResult& mujoco, double at, const Eigen::VectorXd& scale,
            double potentialScale);
+  // The states of `later` (of the same model), after this one's: as one column that saw
+  // them all in that order. Once a column is not applicable, later states do not count.
+  void append(const MujocoColumn& later);
   // MuJoCo did not run: the reason, shown instead of the column.
   void notApplicable(const std::string& why) { why_ = why; }
   bool applicable() const { return why_.empty(); }

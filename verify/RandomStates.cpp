@@ -1,6 +1,7 @@
 #include "verify/RandomStates.h"
 
 #include <Eigen/Geometry>
+#include <algorithm>
 
 #include "targets/mujoco/MujocoEngine.h"
 #include "verify/JointSpace.h"
@@ -44,27 +45,34 @@ void randomStateAndLoading(const Model& m, std::mt19937_64& rng, State& s, Loadi
 
 namespace footmbs::verify {
 
-void runRandomStates(EngineSet& es, const Settings& st, RandomRun& rr) {
+std::vector<RandomDraw> drawRandomStates(const Model& m, const Settings& st) {
+  std::vector<RandomDraw> draws(static_cast<std::size_t>(std::max(0, st.random_states)));
+  std::mt19937_64 rng(st.seed);
+  DrawOptions o;
+  o.gimbal_lock_margin = st.gimbal_lock_margin;
+  for (RandomDraw& d : draws) randomStateAndLoading(m, rng, d.state, d.loading, o);
+  return draws;
+}
+
+void runRandomStates(EngineSet& es, const std::vector<RandomDraw>& draws, std::size_t begin, std::size_t end,
+                     RandomRun& rr) {
   const Model& m = es.model();
   DynamicsResult out[kEngines], mujoco;
   for (auto& o : out) o = aba::makeResult(es.abaModel());
   mj::MujocoEngine* mje = es.mujoco();
   if (!mje) rr.mujoco.notApplicable(es.mujocoError());
-  std::mt19937_64 rng(st.seed);
-  DrawOptions o;
-  o.gimbal_lock_margin = st.gimbal_lock_margin;
-  for (int k = 0; k < st.random_states; ++k) {
-    State s;
-    Loading l;
-    randomStateAndLoading(m, rng, s, l, o);
+  for (std::size_t k = begin; k < end; ++k) {
+    const State& s = draws[k].state;
+    const Loading& l = draws[k].loading;
+    const double at = static_cast<double>(k);
     es.run(s, l, out);
     const Eigen::VectorXd scale = accelerationScale(es, s, l, out[kAba].qddot);
-    rr.agreement.add(out, k, scale);
+    rr.agreement.add(out, at, scale);
     const double Vs = potentialScale(m, s, l.joint_springs);
     if (mje && rr.mujoco.applicable()) {
       try {
         mje->forward(s, l, mujoco);
-        rr.mujoco.add(out[kAba], mujoco, k, scale, Vs);
+        rr.mujoco.add(out[kAba], mujoco, at, scale, Vs);
       } catch (const mj::MujocoNotApplicable& e) {
         rr.mujoco.notApplicable(e.what());
       }
@@ -80,6 +88,15 @@ void runRandomStates(EngineSet& es, const Settings& st, RandomRun& rr) {
       V = std::max(V, dV);
     }
   }
+}
+
+void append(RandomRun& earlier, const RandomRun& later) {
+  earlier.agreement.append(later.agreement);
+  earlier.mujoco.append(later.mujoco);
+  earlier.eT = std::max(earlier.eT, later.eT);
+  earlier.eV = std::max(earlier.eV, later.eV);
+  earlier.eT_crba = std::max(earlier.eT_crba, later.eT_crba);
+  earlier.eV_crba = std::max(earlier.eV_crba, later.eV_crba);
 }
 
 }  // namespace footmbs::verify

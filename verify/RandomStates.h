@@ -1,6 +1,8 @@
 #pragma once
 // States over the whole configuration space, to catch what the gait curves never visit.
+#include <cstddef>
 #include <random>
+#include <vector>
 
 #include "targets/common/Loading.h"
 #include "verify/Comparison.h"
@@ -28,9 +30,23 @@ struct RandomRun {
   double eT_crba = 0, eV_crba = 0;
 };
 
-// settings.random_states states from one generator seeded with settings.seed, each sent
-// to every engine of `es`; differences are judged against the state's term scale
-// (verify/TermScale.h).
-void runRandomStates(EngineSet& es, const Settings& settings, RandomRun& out);
+// One random state and its loading.
+struct RandomDraw {
+  State state;
+  Loading loading;
+};
+
+// settings.random_states states from one generator seeded with settings.seed, in order.
+std::vector<RandomDraw> drawRandomStates(const Model& m, const Settings& settings);
+
+// The states [begin, end) of `draws`, each sent to every engine of `es`, into `out` (a
+// fresh RandomRun: it holds those states alone). Differences are judged against the
+// state's term scale (verify/TermScale.h); a state's position is its index in `draws`.
+void runRandomStates(EngineSet& es, const std::vector<RandomDraw>& draws, std::size_t begin, std::size_t end,
+                     RandomRun& out);
+
+// The states of `later`, which followed `earlier`'s: `earlier` becomes the run over both,
+// as one runRandomStates over the two ranges would have left it.
+void append(RandomRun& earlier, const RandomRun& later);
 
 }  // namespace footmbs::verify

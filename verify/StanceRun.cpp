@@ -19,6 +19,16 @@ void Worst::add(double a, double b, double s, double where) {
   measured = true;
 }
 
+void Worst::append(const Worst& later) {
+  if (later.measured && (!measured || later.rel > rel)) {
+    rel = later.rel;
+    at = later.at;
+    abs = later.abs;
+    scale = later.scale;
+  }
+  measured = measured || later.measured;
+}
+
 Json Worst::toJson(double tolerance) const {
   Json j = {{"max_rel_diff", num(rel)}, {"tolerance", tolerance}, {"pass", measured && rel <= tolerance}};
   if (measured) {
@@ -48,7 +58,7 @@ void recordTorques(StanceRun& sr, const Model& m, const Eigen::VectorXd& tau, do
 
 }  // namespace
 
-void runStance(EngineSet& es, const loads::StanceLoads& loads, const Settings& st, StanceRun& sr) {
+void runStance(EngineSet& es, const loads::StanceLoads& loads, const Settings& st, int begin, int end, StanceRun& sr) {
   const Model& m = es.model();
   const int nv = m.nv;
   sr.derived = loads.torques == loads::TorqueSource::InverseDynamics;
@@ -71,7 +81,7 @@ void runStance(EngineSet& es, const loads::StanceLoads& loads, const Settings& s
   Eigen::VectorXd tau[kEngines];
   const int every = decimation(st.samples);
   const auto haveEngine = [&](int e) { return e != kSimbody || es.hasSimbody(); };
-  for (int k = 0; k < st.samples; ++k) {
+  for (int k = begin; k < end; ++k) {
     const double pct = st.samples == 1 ? 0.0 : 100.0 * k / (st.samples - 1);
     const loads::Sample sample = loads::sample(loads, pct);
     const bool keep = k % every == 0 || k == st.samples - 1;
@@ -170,6 +180,53 @@ void runStance(EngineSet& es, const loads::StanceLoads& loads, const Settings& s
       }
     }
   }
+}
+
+namespace {
+
+// Series (arrays, or objects of them at any depth) of `later` after those of `into`.
+void appendSeries(Json& into, const Json& later) {
+  if (later.is_array()) {
+    if (into.is_null()) into = Json::array();
+    for (const Json& v : later) into.push_back(v);
+  } else if (later.is_object()) {
+    for (const auto& [key, value] : later.items()) appendSeries(into[key], value);
+  }
+}
+
+void appendAll(std::vector<Worst>& into, const std::vector<Worst>& later) {
+  for (std::size_t i = 0; i < into.size(); ++i) into[i].append(later[i]);
+}
+
+}  // namespace
+
+void append(StanceRun& a, const StanceRun& b) {
+  for (std::size_t c = 0; c < a.runs.size(); ++c) {
+    a.runs[c].agreement.append(b.runs[c].agreement);
+    appendSeries(a.runs[c].series, b.runs[c].series);
+  }
+  appendSeries(a.percents, b.percents);
+  appendSeries(a.target, b.target);
+  appendSeries(a.energySeries, b.energySeries);
+  appendSeries(a.torqueSeries, b.torqueSeries);
+  for (std::size_t i = 0; i < a.torqueMax.size(); ++i) {
+    // Strictly beyond, as recordTorques(): on a tie the earlier sample stays.
+    if (b.torqueMax[i] > a.torqueMax[i]) a.torqueMax[i] = b.torqueMax[i], a.torqueMaxAt[i] = b.torqueMaxAt[i];
+    if (b.torqueMin[i] < a.torqueMin[i]) a.torqueMin[i] = b.torqueMin[i], a.torqueMinAt[i] = b.torqueMinAt[i];
+    if (b.unbalancedAbs[i] > a.unbalancedAbs[i]) a.unbalancedAbs[i] = b.unbalancedAbs[i], a.unbalancedAt[i] = b.unbalancedAt[i];
+    a.torqueScale[i] = std::max(a.torqueScale[i], b.torqueScale[i]);
+  }
+  for (int e = 0; e < kEngines; ++e) {
+    appendAll(a.idAgree[e], b.idAgree[e]);
+    for (int t = 0; t < kEngines; ++t) appendAll(a.reproduce[e][t], b.reproduce[e][t]);
+    a.energyT[e].append(b.energyT[e]);
+    a.energyV[e].append(b.energyV[e]);
+    if (b.power.max_rel_residual[e] > a.power.max_rel_residual[e]) {
+      a.power.max_rel_residual[e] = b.power.max_rel_residual[e];
+      a.power.worst_at[e] = b.power.worst_at[e];
+    }
+  }
+  a.power.samples += b.power.samples;
 }
 
 }  // namespace footmbs::verify

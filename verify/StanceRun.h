@@ -26,6 +26,8 @@ struct Worst {
   double scale = 0;        // the scale it was judged against
   bool measured = false;
   void add(double a, double b, double scale, double at);
+  // The samples of `later` after this one's, as if add() had seen them all in order.
+  void append(const Worst& later);
   Json toJson(double tolerance) const;
 };
 
@@ -57,8 +59,17 @@ struct StanceRun {
   PowerBalance power;
 };
 
-// Runs every sample. `sr.runs` is filled here (one per load case).
-void runStance(EngineSet& es, const loads::StanceLoads& loads, const Settings& settings, StanceRun& sr);
+// Runs the samples [begin, end) of the settings.samples from 0 % to 100 % into `sr`,
+// which then holds those samples alone; `sr.runs` is filled here (one per load case).
+// Which samples are kept for the plots, and where the power balance runs, follow from a
+// sample's index, so the pieces of a stance can run apart and be appended in order.
+void runStance(EngineSet& es, const loads::StanceLoads& loads, const Settings& settings, int begin, int end,
+               StanceRun& sr);
+
+// The samples of `later`, which followed `earlier`'s (same model, loads and settings):
+// `earlier` becomes the run over both, as one runStance over the two ranges would have
+// left it.
+void append(StanceRun& earlier, const StanceRun& later);
 
 // The tolerance of a comparison that involves engines a and b (Simbody's is looser).
 double pairTolerance(int a, int b, const Settings& s);

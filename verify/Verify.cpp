@@ -94,7 +94,10 @@ struct DynamicRuns {
 };
 
 // Needs: engine sets built on this thread. Guarantees: every run's result slot, in the
-// same state whatever the number of threads (each task owns its engines and its slot).
+// same state whatever the number of threads. The stance and the random states are cut
+// into pieces by their size alone (verify/Parallel.h) and run on whichever worker is
+// free, with that worker's engines; the pieces are appended in order afterwards, so each
+// run is the one a single thread would have made.
 void dynamicChecks(const VerifyInput& in, const Settings& st, EngineSet& es, DynamicRuns& d) {
   const Model& m = *in.model;
   State s0 = State::zero(m);
@@ -102,27 +105,57 @@ void dynamicChecks(const VerifyInput& in, const Settings& st, EngineSet& es, Dyn
     Loading unused;
     buildCase(m, loads::sample(*in.loads, 0.0), LoadCase::Gravity, s0, unused);
   }
-  EngineSet simbodySim(m), oursSim(m), randomEngines(m);
+  EngineSet simbodySim(m), oursSim(m);
   std::vector<std::unique_ptr<EngineSet>> modeEngines;
   for (const auto& variant : in.helper_variants)
     modeEngines.push_back(in.loads ? std::make_unique<EngineSet>(variant.second) : nullptr);
   d.modes.resize(in.helper_variants.size());
-  // Longest first: Simbody's simulation (with its reference integrator), the stance
-  // cases, the random states, our engines' simulations, then the join modes.
+  const std::vector<RandomDraw> draws = drawRandomStates(m, st);
+  // A piece of the stance (each sample: inverse dynamics, six cases, the reproduction)
+  // costs about what ten random states do.
+  const auto stancePieces = in.loads ? pieces(static_cast<std::size_t>(st.samples), 50, 16)
+                                     : std::vector<std::pair<std::size_t, std::size_t>>{};
+  const auto randomPieces = pieces(draws.size(), 500, 16);
+  std::vector<StanceRun> stanceParts(stancePieces.size());
+  std::vector<RandomRun> randomParts(randomPieces.size(), RandomRun(m, es.hasSimbody()));
+
+  // Simbody's simulation (with its reference integrator) first, as the longest task;
+  // then our engines' simulations, the join modes, and the pieces.
   EngineSimulation sims[kEngines];
-  std::vector<std::function<void()>> tasks;
-  if (simbodySim.hasSimbody()) tasks.push_back([&] { sims[kSimbody] = simulateEngine(simbodySim, kSimbody, s0, st); });
-  if (in.loads) tasks.push_back([&] { runStance(es, *in.loads, st, d.stance); });
-  tasks.push_back([&] { runRandomStates(randomEngines, st, d.random); });
-  tasks.push_back([&] {
+  std::vector<std::function<void(unsigned)>> tasks;
+  if (simbodySim.hasSimbody()) tasks.push_back([&](unsigned) { sims[kSimbody] = simulateEngine(simbodySim, kSimbody, s0, st); });
+  tasks.push_back([&](unsigned) {
     sims[kAba] = simulateEngine(oursSim, kAba, s0, st);
     sims[kCrba] = simulateEngine(oursSim, kCrba, s0, st);
   });
   for (std::size_t i = 0; i < in.helper_variants.size(); ++i)
-    tasks.push_back([&, i] {
+    tasks.push_back([&, i](unsigned) {
       d.modes[i] = helperJoinMode(in.helper_variants[i].first, in.helper_variants[i].second, modeEngines[i].get(), in.loads, st);
     });
+  // Worker 0 is this thread and uses `es`; the others build their own on first use.
+  std::vector<std::unique_ptr<EngineSet>> workerEngines(workerCount(in.threads, tasks.size() + stancePieces.size() + randomPieces.size()));
+  const auto enginesOf = [&](unsigned w) -> EngineSet& {
+    if (w == 0) return es;
+    if (!workerEngines[w]) workerEngines[w] = std::make_unique<EngineSet>(m);
+    return *workerEngines[w];
+  };
+  for (std::size_t p = 0; p < std::max(stancePieces.size(), randomPieces.size()); ++p) {
+    if (p < stancePieces.size())
+      tasks.push_back([&, p](unsigned w) {
+        runStance(enginesOf(w), *in.loads, st, static_cast<int>(stancePieces[p].first), static_cast<int>(stancePieces[p].second),
+                  stanceParts[p]);
+      });
+    if (p < randomPieces.size())
+      tasks.push_back([&, p](unsigned w) {
+        runRandomStates(enginesOf(w), draws, randomPieces[p].first, randomPieces[p].second, randomParts[p]);
+      });
+  }
   runTasks(tasks, in.threads);
+  if (!stanceParts.empty()) {
+    d.stance = std::move(stanceParts[0]);
+    for (std::size_t p = 1; p < stanceParts.size(); ++p) append(d.stance, stanceParts[p]);
+  }
+  for (const RandomRun& part : randomParts) append(d.random, part);
   d.simulation = passiveSimulation(sims, st, &d.simOk, &d.simFailures);
 }
 

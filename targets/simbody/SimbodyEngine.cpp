@@ -119,6 +119,14 @@ struct SimbodyEngine::Impl {
       const SimTK::MobilizedBody& child = sys.bodies[jt.child];
       const SimTK::ArticulatedInertia& P = sys.matter.getArticulatedBodyInertia(sys.state, child.getMobilizedBodyIndex());
       const int k = jt.nv();
+      if (k == 1) {
+        // A revolute's D is a number: its own smallest eigenvalue, condition 1.
+        const SimTK::SpatialVec H = sys.jointMobilizers[j][0].getHCol(sys.state, SimTK::MobilizerUIndex(0));
+        const SimTK::SpatialVec PH = P * H;
+        D[j] = SimTK::dot(H[0], PH[0]) + SimTK::dot(H[1], PH[1]);
+        condition[j] = D[j] > 0 ? 1.0 : std::numeric_limits<double>::infinity();
+        continue;
+      }
       std::vector<SimTK::SpatialVec> H(k);
       for (int c = 0; c < k; ++c) {
         const bool ball = jt.type == JointType::Ball;
@@ -225,7 +233,7 @@ Eigen::MatrixXd SimbodyEngine::massMatrix(const State& state) {
 }
 
 SimbodyEngine::Trajectory SimbodyEngine::simulate(const State& state0, const Loading& loading, double duration,
-                                                  double step_out, double accuracy) {
+                                                  double step_out, double accuracy, bool energies) {
   if (!(duration >= 0) || !(step_out > 0) || !(accuracy > 0))
     throw std::invalid_argument("simulate needs duration >= 0, step_out > 0 and accuracy > 0");
   const Loading L = loading;  // must outlive every realization below
@@ -240,10 +248,11 @@ SimbodyEngine::Trajectory SimbodyEngine::simulate(const State& state0, const Loa
 
   Trajectory tr;
   const auto sample = [&](const SimTK::State& s) {
-    sys.system.realize(s, SimTK::Stage::Dynamics);
     tr.t.push_back(s.getTime());
     tr.q.push_back(impl_->modelCoordinates(sys, s.getQ()));
     tr.v.push_back(impl_->modelSpeeds(sys, s.getU()));
+    if (!energies) return;
+    sys.system.realize(s, SimTK::Stage::Dynamics);
     tr.T.push_back(sys.system.calcKineticEnergy(s));
     tr.V.push_back(sys.system.calcPotentialEnergy(s));
   };

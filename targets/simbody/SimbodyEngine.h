@@ -71,13 +71,15 @@ public:
   struct Trajectory {
     std::vector<double> t;
     std::vector<Eigen::VectorXd> q, v;
-    std::vector<double> T, V;   // kinetic and potential energy, J
+    std::vector<double> T, V;   // kinetic and potential energy, J (empty without `energies`)
   };
   // Integrates from state0 under the constant `loading` with Simbody's Runge-Kutta-
   // Merson integrator (relative accuracy `accuracy`), sampling every `step_out` s from
-  // t = 0 to `duration` inclusive.
+  // t = 0 to `duration` inclusive. Without `energies` the samples are t, q and v alone:
+  // T and V need each sample realized through Dynamics, which costs more than the
+  // integration's own steps when the samples are dense.
   Trajectory simulate(const State& state0, const Loading& loading, double duration, double step_out,
-                      double accuracy = 1e-10);
+                      double accuracy = 1e-10, bool energies = true);
 
 private:
   struct Impl;
