@@ -116,8 +116,25 @@ std::vector<std::string> runGnuplotJobs(const std::vector<GnuplotJob>& jobs, uns
   // Every job runs in its own directory, so its relative `plot.svg` and data file names
   // cannot meet another job's. `reset` returns every plot setting to its default (it
   // leaves terminal and output alone, which each job sets itself); `unset output`
-  // closes the job's SVG before the next one starts. Process p draws a contiguous
-  // share of the jobs.
+  // closes the job's SVG before the next one starts. A figure costs gnuplot about as
+  // much as the data it reads, and the figures differ tenfold (six cases of three
+  // engines against one curve), so equal counts per process would leave one process
+  // drawing long after the other: each job goes, largest first, to the process with the
+  // least data so far (ties to the lower index, so the split is a function of the jobs).
+  const auto cost = [](const GnuplotJob& j) {
+    std::size_t bytes = j.script.size();
+    for (const auto& file : j.files) bytes += file.second.size();
+    return bytes;
+  };
+  std::vector<std::size_t> order(jobs.size()), owner(jobs.size());
+  for (std::size_t i = 0; i < jobs.size(); ++i) order[i] = i;
+  std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return cost(jobs[a]) > cost(jobs[b]); });
+  std::vector<std::size_t> load(processes, 0);
+  for (std::size_t i : order) {
+    const std::size_t p = static_cast<std::size_t>(std::min_element(load.begin(), load.end()) - load.begin());
+    owner[i] = p;
+    load[p] += cost(jobs[i]);
+  }
   std::vector<std::string> scripts(processes);
   for (std::size_t i = 0; i < jobs.size(); ++i) {
     const fs::path dir = tmp.path() / jobDirName(i);
@@ -127,7 +144,7 @@ std::vector<std::string> runGnuplotJobs(const std::vector<GnuplotJob>& jobs, uns
       writeText(dir / name, content);
     }
     writeText(dir / "plot.gp", jobs[i].script);
-    scripts[i * processes / jobs.size()] += "cd " + gnuplotQuote(jobDirName(i)) + "\nreset\nload 'plot.gp'\nunset output\ncd '..'\n";
+    scripts[owner[i]] += "cd " + gnuplotQuote(jobDirName(i)) + "\nreset\nload 'plot.gp'\nunset output\ncd '..'\n";
   }
   std::vector<pid_t> pids;
   std::string startError;
@@ -152,7 +169,7 @@ std::vector<std::string> runGnuplotJobs(const std::vector<GnuplotJob>& jobs, uns
   for (std::size_t i = 0; i < jobs.size(); ++i) {
     std::string svg = readText(tmp.path() / jobDirName(i) / "plot.svg");
     if (svg.rfind("<?xml", 0) != 0 || svg.find("</svg>") == std::string::npos) {
-      const std::string err = readText(tmp.path() / ("gnuplot" + std::to_string(i * processes / jobs.size()) + ".err"));
+      const std::string err = readText(tmp.path() / ("gnuplot" + std::to_string(owner[i]) + ".err"));
       throw std::runtime_error("gnuplot wrote no complete SVG" + (err.empty() ? std::string() : ": " + firstLine(err)));
     }
     svgs.push_back(std::move(svg));
