@@ -121,19 +121,18 @@ std::vector<std::string> runGnuplotJobs(const std::vector<GnuplotJob>& jobs, uns
   // engines against one curve), so equal counts per process would leave one process
   // drawing long after the other: each job goes, largest first, to the process with the
   // least data so far (ties to the lower index, so the split is a function of the jobs).
-  const auto cost = [](const GnuplotJob& j) {
-    std::size_t bytes = j.script.size();
-    for (const auto& file : j.files) bytes += file.second.size();
-    return bytes;
-  };
-  std::vector<std::size_t> order(jobs.size()), owner(jobs.size());
-  for (std::size_t i = 0; i < jobs.size(); ++i) order[i] = i;
-  std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return cost(jobs[a]) > cost(jobs[b]); });
+  std::vector<std::size_t> cost(jobs.size()), order(jobs.size()), owner(jobs.size());
+  for (std::size_t i = 0; i < jobs.size(); ++i) {
+    cost[i] = jobs[i].script.size();
+    for (const auto& file : jobs[i].files) cost[i] += file.second.size();
+    order[i] = i;
+  }
+  std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return cost[a] > cost[b]; });
   std::vector<std::size_t> load(processes, 0);
   for (std::size_t i : order) {
     const std::size_t p = static_cast<std::size_t>(std::min_element(load.begin(), load.end()) - load.begin());
     owner[i] = p;
-    load[p] += cost(jobs[i]);
+    load[p] += cost[i];
   }
   std::vector<std::string> scripts(processes);
   for (std::size_t i = 0; i < jobs.size(); ++i) {

@@ -93,7 +93,8 @@ struct DynamicRuns {
   std::vector<Json> modes;
 };
 
-// Needs: engine sets built on this thread. Guarantees: every run's result slot, in the
+// Needs: `es` built on this thread (the other workers build theirs on first use).
+// Guarantees: every run's result slot, in the
 // same state whatever the number of threads. The stance and the random states are cut
 // into pieces by their size alone (verify/Parallel.h) and run on whichever worker is
 // free, with that worker's engines; the pieces are appended in order afterwards, so each
