@@ -1,6 +1,7 @@
 #include "reports/Plot.h"
 
 #include <algorithm>
+#include <charconv>
 #include <cmath>
 #include <cstdio>
 #include <stdexcept>
@@ -23,10 +24,13 @@ const T& cycle(const T (&a)[N], std::size_t i) {
   return a[i % N];
 }
 
+// The shortest text that reads back as the same double: gnuplot parses it to the value
+// %.17g would have given, at a fraction of the formatting cost (the figures' data is the
+// largest text verify writes).
 std::string num(double v) {
   char buf[40];
-  std::snprintf(buf, sizeof buf, "%.17g", v);
-  return buf;
+  const auto r = std::to_chars(buf, buf + sizeof buf, v);
+  return std::string(buf, r.ptr);
 }
 
 std::string shortNum(double v) {

@@ -43,7 +43,7 @@ footmbs_test(test_crba SOURCES crba/test_crba_closed_form.cpp crba/test_crba_eng
 footmbs_test(test_reports SOURCES reports/test_tables.cpp reports/test_plots.cpp reports/test_drawing.cpp reports/test_diff.cpp reports/test_default_model.cpp LIBS fmbs_reports)
 
 footmbs_test(test_engines SOURCES engines/test_simbody_closed_form.cpp engines/test_cross_engine.cpp
-  engines/test_dynamics_command.cpp engines/test_joint_closed_form.cpp
+  engines/test_dynamics_command.cpp engines/test_joint_closed_form.cpp engines/test_simbody_reuse.cpp
   LIBS fmbs_simbody fmbs_mujoco fmbs_aba fmbs_crba fmbs_test_support fmbs_generator)
 footmbs_test(test_loads SOURCES loads/test_spline.cpp loads/test_curves.cpp loads/test_files.cpp loads/test_mot.cpp loads/test_cli.cpp
   loads/test_model_match.cpp loads/test_multi_angle.cpp LIBS fmbs_loads fmbs_generator)

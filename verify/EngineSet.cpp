@@ -1,5 +1,6 @@
 #include "verify/EngineSet.h"
 
+#include <cstring>
 #include <limits>
 #include <stdexcept>
 
@@ -23,6 +24,9 @@ EngineSet::EngineSet(const Model& model) : model_(model), abaModel_(model), abaD
   // that is a finding, not a crash, and the other two paths still run.
   try {
     simbody_ = std::make_unique<sim::SimbodyEngine>(model);
+    // The verifier's hinge inertias are the static checks' (the ABA's, at probe poses);
+    // Simbody's D at every state would be computed and never read.
+    simbody_->setHingeInertias(false);
   } catch (const std::exception& e) {
     simbodyError_ = e.what();
   }
@@ -98,13 +102,31 @@ mj::MujocoEngine* EngineSet::mujoco() {
   return mujoco_.get();
 }
 
+namespace {
+
+bool sameBits(const Eigen::VectorXd& a, const Eigen::VectorXd& b) {
+  return a.size() == b.size() && std::memcmp(a.data(), b.data(), sizeof(double) * static_cast<std::size_t>(a.size())) == 0;
+}
+
+}  // namespace
+
 const Eigen::MatrixXd& EngineSet::massMatrix(const State& s) {
-  crba::massMatrix(model_, crbaData_, s, M_);
+  if (!sameBits(s.q, qOfM_)) {
+    crba::massMatrix(model_, crbaData_, s, M_);
+    qOfM_ = s.q;
+  }
   return M_;
 }
 
 void EngineSet::run(const State& s, const Loading& l, DynamicsResult out[kEngines]) {
   for (int e = 0; e < kEngines; ++e) runOne(e, s, l, out[e]);
+  // The CRBA path's forward dynamics has just built M(q) by the same passes as
+  // crba::massMatrix (the composite inertias depend on q alone), and the scales of the
+  // comparison ask for it next.
+  if (s.q.allFinite()) {
+    M_ = crbaData_.M;
+    qOfM_ = s.q;
+  }
 }
 
 }  // namespace footmbs::verify

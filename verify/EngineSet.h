@@ -49,7 +49,8 @@ public:
   // (Simbody has none of its own to give: it takes the CRBA path's, built from the Model).
   double mechanicalPower(int engine, const State& s, const Loading& l);
 
-  // The joint-space mass matrix M(q) from the CRBA path.
+  // The joint-space mass matrix M(q) from the CRBA path; computed again only when q's
+  // bits differ from those of the last M (run() leaves the CRBA path's M of its state).
   const Eigen::MatrixXd& massMatrix(const State& s);
 
   aba::AbaModel& abaModel() { return abaModel_; }
@@ -71,6 +72,7 @@ private:
   std::string mujocoError_;
   bool mujocoTried_ = false;
   Eigen::MatrixXd M_;
+  Eigen::VectorXd qOfM_;   // the q that M_ is M of (empty: none yet)
 };
 
 }  // namespace footmbs::verify

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <functional>
+#include <future>
 #include <memory>
 
 #include "generator/common/NumberText.h"
@@ -111,12 +112,11 @@ void dynamicChecks(const VerifyInput& in, const Settings& st, EngineSet& es, Dyn
   for (const auto& variant : in.helper_variants)
     modeEngines.push_back(in.loads ? std::make_unique<EngineSet>(variant.second) : nullptr);
   d.modes.resize(in.helper_variants.size());
-  const std::vector<RandomDraw> draws = drawRandomStates(m, st);
   // A piece of the stance (each sample: inverse dynamics, six cases, the reproduction)
   // costs about what ten random states do.
   const auto stancePieces = in.loads ? pieces(static_cast<std::size_t>(st.samples), 50, 16)
                                      : std::vector<std::pair<std::size_t, std::size_t>>{};
-  const auto randomPieces = pieces(draws.size(), 500, 16);
+  const auto randomPieces = pieces(static_cast<std::size_t>(std::max(0, st.random_states)), 500, 16);
   std::vector<StanceRun> stanceParts(stancePieces.size());
   std::vector<RandomRun> randomParts(randomPieces.size(), RandomRun(m, es.hasSimbody()));
 
@@ -125,6 +125,21 @@ void dynamicChecks(const VerifyInput& in, const Settings& st, EngineSet& es, Dyn
   EngineSimulation sims[kEngines];
   std::vector<std::function<void(unsigned)>> tasks;
   if (simbodySim.hasSimbody()) tasks.push_back([&](unsigned) { sims[kSimbody] = simulateEngine(simbodySim, kSimbody, s0, st); });
+  // The random states are drawn from one stream, in order, while the simulations run;
+  // each random piece waits for them. No piece can start before this task has: tasks
+  // are taken in order.
+  std::vector<RandomDraw> draws;
+  std::promise<void> drawing;
+  const std::shared_future<void> drawn = drawing.get_future().share();
+  tasks.push_back([&](unsigned) {
+    try {
+      draws = drawRandomStates(m, st);
+      drawing.set_value();
+    } catch (...) {
+      drawing.set_exception(std::current_exception());
+      throw;
+    }
+  });
   tasks.push_back([&](unsigned) {
     sims[kAba] = simulateEngine(oursSim, kAba, s0, st);
     sims[kCrba] = simulateEngine(oursSim, kCrba, s0, st);
@@ -148,6 +163,7 @@ void dynamicChecks(const VerifyInput& in, const Settings& st, EngineSet& es, Dyn
       });
     if (p < randomPieces.size())
       tasks.push_back([&, p](unsigned w) {
+        drawn.get();
         runRandomStates(enginesOf(w), draws, randomPieces[p].first, randomPieces[p].second, randomParts[p]);
       });
   }

@@ -2,6 +2,7 @@
 
 #include <Eigen/Eigenvalues>
 #include <cmath>
+#include <cstring>
 #include <limits>
 #include <stdexcept>
 
@@ -12,6 +13,10 @@ namespace footmbs::sim {
 namespace {
 
 SimTK::Vec3 toSimTK(const Vec3& v) { return SimTK::Vec3(v.x(), v.y(), v.z()); }
+
+bool sameBits(const Eigen::VectorXd& a, const Eigen::VectorXd& b) {
+  return a.size() == b.size() && std::memcmp(a.data(), b.data(), sizeof(double) * static_cast<std::size_t>(a.size())) == 0;
+}
 
 void checkSizes(const Model& m, const State& st, const Loading& L) {
   if (st.q.size() != m.nq || st.v.size() != m.nv)
@@ -31,6 +36,7 @@ struct SimbodyEngine::Impl {
   Model model;
   std::unique_ptr<SimbodySystem> plain;      // the model as it is
   std::unique_ptr<SimbodySystem> moving;     // welded root on a locked Free (lazy)
+  bool withHingeInertias = true;
 
   SimbodySystem& systemFor(const Loading& L) {
     if (!L.base_motion.prescribed) return *plain;
@@ -42,17 +48,20 @@ struct SimbodyEngine::Impl {
   void apply(SimbodySystem& sys, const State& st, const Loading& L) {
     checkSizes(model, st, L);
     SimTK::State& s = sys.state;
-    for (std::size_t j = 0; j < model.joints.size(); ++j) {
-      const Joint& jt = model.joints[j];
-      for (int k = 0; k < jt.nq(); ++k) s.updQ()[sys.firstQ[j] + k] = st.q[jt.q_index + k];
-      for (int k = 0; k < jt.nv(); ++k) s.updU()[sys.firstU[j] + k] = st.v[jt.v_index + k];
-    }
     const SimTK::Vec3 g = toSimTK(L.gravity_G);
+    const int springsOn = L.joint_springs ? 1 : 0;
+    // Simbody keeps the forces of elements that depend on positions alone (gravity, the
+    // springs) with the Position stage, and a change of their parameters does not reach
+    // that cache: it must come with q written again. Otherwise q and u are written only
+    // when their bits change, so that the stance cases in one pose share Simbody's
+    // position kinematics (and, at rest, its velocity kinematics). Writing invalidates
+    // every stage after it whatever the value; a moving base is written every time.
+    const bool forcesChanged = g != sys.lastGravity || springsOn != sys.lastSprings;
+    const bool always = forcesChanged || !sys.prescribedBase.isEmptyHandle();
     if (g != sys.lastGravity) {
       sys.gravity.setGravityVector(s, g);
       sys.lastGravity = g;
     }
-    const int springsOn = L.joint_springs ? 1 : 0;
     if (springsOn != sys.lastSprings) {
       for (const Joint& jt : model.joints)
         for (int k = jt.v_index; k < jt.v_index + jt.nv(); ++k) {
@@ -61,16 +70,31 @@ struct SimbodyEngine::Impl {
         }
       sys.lastSprings = springsOn;
     }
+    // One updQ() and one updU() call: each is a walk through the state's bookkeeping.
+    if (always || !sameBits(st.q, sys.lastQ)) {
+      SimTK::Vector& q = s.updQ();
+      for (std::size_t j = 0; j < model.joints.size(); ++j)
+        for (int k = 0; k < model.joints[j].nq(); ++k) q[sys.firstQ[j] + k] = st.q[model.joints[j].q_index + k];
+      sys.lastQ = st.q;
+    }
+    if (always || !sameBits(st.v, sys.lastV)) {
+      SimTK::Vector& u = s.updU();
+      for (std::size_t j = 0; j < model.joints.size(); ++j)
+        for (int k = 0; k < model.joints[j].nv(); ++k) u[sys.firstU[j] + k] = st.v[model.joints[j].v_index + k];
+      sys.lastV = st.v;
+    }
     if (!sys.prescribedBase.isEmptyHandle()) {
       const BaseMotion& bm = L.base_motion;
       // Pose at q = 0 (identity quaternion, no translation); u = [w_FM_F, v_FM_F] with F
       // parallel to G, i.e. [w_GB_G, v_GBo_G].
       const SimTK::MobilizedBody& base = sys.prescribedBase;
       const int q0 = base.getFirstQIndex(s), u0 = base.getFirstUIndex(s);
-      for (int k = 0; k < 7; ++k) s.updQ()[q0 + k] = (k == 0 ? 1.0 : 0.0);
+      SimTK::Vector& q = s.updQ();
+      SimTK::Vector& u = s.updU();
+      for (int k = 0; k < 7; ++k) q[q0 + k] = (k == 0 ? 1.0 : 0.0);
       for (int k = 0; k < 3; ++k) {
-        s.updU()[u0 + k] = bm.w_GB_G[k];
-        s.updU()[u0 + 3 + k] = bm.v_GBo_G[k];
+        u[u0 + k] = bm.w_GB_G[k];
+        u[u0 + 3 + k] = bm.v_GBo_G[k];
       }
       base.lockAt(s, SimTK::Vec6(bm.b_GB_G[0], bm.b_GB_G[1], bm.b_GB_G[2], bm.a_GBo_G[0], bm.a_GBo_G[1], bm.a_GBo_G[2]),
                   SimTK::Motion::Acceleration);
@@ -162,11 +186,18 @@ SimbodyEngine::~SimbodyEngine() = default;
 
 const Model& SimbodyEngine::model() const { return impl_->model; }
 
+void SimbodyEngine::setHingeInertias(bool on) { impl_->withHingeInertias = on; }
+
 void SimbodyEngine::forward(const State& state, const Loading& loading, DynamicsResult& out) {
   SimbodySystem& sys = impl_->realizeAcceleration(state, loading);
   out.qddot = impl_->modelSpeeds(sys, sys.state.getUDot());
   out.potential_energy = sys.system.calcPotentialEnergy(sys.state);
-  impl_->hingeInertias(sys, out.hinge_inertia, out.hinge_condition);
+  if (impl_->withHingeInertias) {
+    impl_->hingeInertias(sys, out.hinge_inertia, out.hinge_condition);
+  } else {
+    out.hinge_inertia.setConstant(static_cast<Eigen::Index>(impl_->model.joints.size()), std::numeric_limits<double>::quiet_NaN());
+    out.hinge_condition = out.hinge_inertia;
+  }
   out.kinetic_energy = sys.system.calcKineticEnergy(sys.state);
   sys.loads->setLoading(nullptr);
 }
@@ -266,6 +297,8 @@ SimbodyEngine::Trajectory SimbodyEngine::simulate(const State& state0, const Loa
   // Later calls start from a clean state (the integrator advanced time and q, u).
   sys.state = integ.getState();
   sys.state.setTime(0);
+  sys.lastQ.resize(0);   // the integrator's q and u are not the last ones written
+  sys.lastV.resize(0);
   return tr;
 }
 

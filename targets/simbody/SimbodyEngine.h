@@ -56,6 +56,12 @@ public:
   // Non-finite results are returned as they are (the caller reports them).
   void forward(const State& state, const Loading& loading, DynamicsResult& out);
 
+  // Whether forward() computes the hinge inertias (default yes). Without them
+  // out.hinge_inertia and out.hinge_condition are NaN for every joint, as for a joint
+  // that has none: for a caller that takes D from elsewhere (D costs about 5 % of a
+  // forward() call on the foot, in Simbody's cache look-ups).
+  void setHingeInertias(bool on);
+
   // q'' alone: set the state, realize(Acceleration), read u' (forward() without the
   // hinge inertias and energies; what bench/ compares with the ABA's accelerations()).
   void accelerations(const State& state, const Loading& loading, Eigen::VectorXd& qddot);

@@ -34,6 +34,7 @@ struct SimbodySystem {
   // rewriting them (each write invalidates later stages).
   SimTK::Vec3 lastGravity{SimTK::NaN};
   int lastSprings = -1;
+  Eigen::VectorXd lastQ, lastV;                  // the model's q and v (empty: unknown)
 };
 
 // Throws SimbodyBuildError for a degenerate axis or an invalid inertia, and
