@@ -5,8 +5,9 @@
 //
 // The rows named after an engine time q'' alone, the work the peers' figures in
 // ../shared/NOTES.md measure (RBDL's ForwardDynamics, Simbody's set state +
-// realize(Acceleration)). The *_full rows time the call the verifier makes, which also
-// returns the hinge inertias and the energies.
+// realize(Acceleration)). The *_full rows time the whole forward call, which also
+// returns the hinge inertias and the energies: the ABA's is the verifier's call; the
+// verifier's Simbody leaves the hinge inertias out (SimbodyEngine::setHingeInertias).
 #include <benchmark/benchmark.h>
 
 #include <string>
