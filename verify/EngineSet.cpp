@@ -1,9 +1,9 @@
 #include "verify/EngineSet.h"
 
-#include <cstring>
 #include <limits>
 #include <stdexcept>
 
+#include "targets/common/SameBits.h"
 #include "targets/crba/Crba.h"
 #include "targets/mujoco/MujocoEngine.h"
 #include "targets/simbody/SimbodyEngine.h"
@@ -101,14 +101,6 @@ mj::MujocoEngine* EngineSet::mujoco() {
   }
   return mujoco_.get();
 }
-
-namespace {
-
-bool sameBits(const Eigen::VectorXd& a, const Eigen::VectorXd& b) {
-  return a.size() == b.size() && std::memcmp(a.data(), b.data(), sizeof(double) * static_cast<std::size_t>(a.size())) == 0;
-}
-
-}  // namespace
 
 const Eigen::MatrixXd& EngineSet::massMatrix(const State& s) {
   if (!sameBits(s.q, qOfM_)) {

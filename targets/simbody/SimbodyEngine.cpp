@@ -2,10 +2,10 @@
 
 #include <Eigen/Eigenvalues>
 #include <cmath>
-#include <cstring>
 #include <limits>
 #include <stdexcept>
 
+#include "targets/common/SameBits.h"
 #include "targets/simbody/SimbodySystem.h"
 
 namespace footmbs::sim {
@@ -13,10 +13,6 @@ namespace footmbs::sim {
 namespace {
 
 SimTK::Vec3 toSimTK(const Vec3& v) { return SimTK::Vec3(v.x(), v.y(), v.z()); }
-
-bool sameBits(const Eigen::VectorXd& a, const Eigen::VectorXd& b) {
-  return a.size() == b.size() && std::memcmp(a.data(), b.data(), sizeof(double) * static_cast<std::size_t>(a.size())) == 0;
-}
 
 void checkSizes(const Model& m, const State& st, const Loading& L) {
   if (st.q.size() != m.nq || st.v.size() != m.nv)

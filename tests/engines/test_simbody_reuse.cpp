@@ -8,6 +8,7 @@
 #include <map>
 #include <sstream>
 
+#include "targets/common/SameBits.h"
 #include "targets/simbody/SimbodyEngine.h"
 #include "tests/support/RandomTree.h"
 
@@ -15,9 +16,6 @@ using namespace footmbs;
 
 namespace {
 
-bool sameBits(const Eigen::VectorXd& a, const Eigen::VectorXd& b) {
-  return a.size() == b.size() && std::memcmp(a.data(), b.data(), sizeof(double) * static_cast<std::size_t>(a.size())) == 0;
-}
 bool sameBits(double a, double b) { return std::memcmp(&a, &b, sizeof a) == 0; }
 
 struct Call {
