@@ -82,8 +82,9 @@ TEST_CASE("default report: GFM tables, figures, and the numbers of results.json"
   const auto cells = rowCells(md, "all", "MP");
   REQUIRE(cells.size() >= 6);
   const Json& j = r.results["stance"]["cases"]["all"]["joints"]["MP"];
-  CHECK(std::stod(cells[2]) == Approx(j["max_abs_qddot"]["aba"].get<double>()).epsilon(1e-5));
-  CHECK(std::stod(cells[3]) == Approx(j["aba_vs_simbody"]["max_abs_diff"].get<double>()).epsilon(1e-5).margin(1e-300));
+  // The table prints 6 significant digits: rounding moves a value by at most 5e-6 of it.
+  CHECK(std::stod(cells[2]) == Approx(j["max_abs_qddot"]["aba"].get<double>()).epsilon(5e-6));
+  CHECK(std::stod(cells[3]) == Approx(j["aba_vs_simbody"]["max_abs_diff"].get<double>()).epsilon(5e-6));
   CHECK(cells[5] == "pass");
   // The model tables carry the compiled masses.
   const auto talus = rowCells(md, "talus", "TC");
