@@ -95,11 +95,11 @@ struct DynamicRuns {
 };
 
 // Needs: `es` built on this thread (the other workers build theirs on first use).
-// Guarantees: every run's result slot, in the
-// same state whatever the number of threads. The stance and the random states are cut
-// into pieces by their size alone (verify/Parallel.h) and run on whichever worker is
-// free, with that worker's engines; the pieces are appended in order afterwards, so each
-// run is the one a single thread would have made.
+// Guarantees: every run's result slot, in the same state whatever the number of threads.
+// The stance and the random states are cut into pieces by their size alone
+// (verify/Parallel.h) and run on whichever worker is free, with that worker's engines;
+// the pieces are appended in order afterwards, so each run is the one a single thread
+// would have made.
 void dynamicChecks(const VerifyInput& in, const Settings& st, EngineSet& es, DynamicRuns& d) {
   const Model& m = *in.model;
   State s0 = State::zero(m);

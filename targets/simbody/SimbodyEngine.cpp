@@ -52,13 +52,13 @@ struct SimbodyEngine::Impl {
     // when their bits change, so that the stance cases in one pose share Simbody's
     // position kinematics (and, at rest, its velocity kinematics). Writing invalidates
     // every stage after it whatever the value; a moving base is written every time.
-    const bool forcesChanged = g != sys.lastGravity || springsOn != sys.lastSprings;
-    const bool always = forcesChanged || !sys.prescribedBase.isEmptyHandle();
-    if (g != sys.lastGravity) {
+    const bool gravityChanged = g != sys.lastGravity, springsChanged = springsOn != sys.lastSprings;
+    const bool always = gravityChanged || springsChanged || !sys.prescribedBase.isEmptyHandle();
+    if (gravityChanged) {
       sys.gravity.setGravityVector(s, g);
       sys.lastGravity = g;
     }
-    if (springsOn != sys.lastSprings) {
+    if (springsChanged) {
       for (const Joint& jt : model.joints)
         for (int k = jt.v_index; k < jt.v_index + jt.nv(); ++k) {
           if (!sys.springs[k].isEmptyHandle()) sys.springs[k].setStiffness(s, springsOn ? jt.stiffness : 0.0);

@@ -6,7 +6,6 @@
 #include <catch2/catch.hpp>
 #include <cstring>
 #include <map>
-#include <sstream>
 
 #include "targets/common/SameBits.h"
 #include "targets/simbody/SimbodyEngine.h"
@@ -79,9 +78,7 @@ TEST_CASE("Simbody engine: calls in one pose give what a fresh engine gives, bit
         reused.forward(c.state, c.loading, got);
         sim::SimbodyEngine fresh(model);
         fresh.forward(c.state, c.loading, want);
-        std::ostringstream where;
-        where << "tree " << seed << " pose " << pose << ", " << c.what;
-        INFO(where.str());
+        INFO("tree " << seed << " pose " << pose << ", " << c.what);
         CHECK(sameBits(got.qddot, want.qddot));
         CHECK(sameBits(got.kinetic_energy, want.kinetic_energy));
         CHECK(sameBits(got.potential_energy, want.potential_energy));
