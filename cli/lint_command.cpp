@@ -23,7 +23,7 @@ void addLintCommand(CLI::App& app, int& status) {
       std::vector<verify::Finding> findings = result.findings;
       if (!loadsPath->empty()) {
         const loads::StanceLoads l = loads::readLoadsFile(*loadsPath);
-        auto lf = verify::lintLoads(l, mi.model);
+        auto lf = verify::lintLoads(l, mi.model, settings);
         findings.insert(findings.end(), lf.begin(), lf.end());
         verify::sortFindings(findings);
       }

@@ -32,7 +32,7 @@ string(REGEX REPLACE "\\.gz$" "" troff "${OUT}")
 get_filename_component(out_dir "${OUT}" DIRECTORY)
 file(MAKE_DIRECTORY "${out_dir}")
 execute_process(COMMAND "${HELP2MAN}" --no-info --section=1 "--version-string=${version}"
-                        "--name=compile anatomical foot models and cross-check them in two dynamics engines"
+                        "--name=compile anatomical foot models and cross-check them in independent dynamics engines"
                         "--output=${troff}" "${FOOTMBS}"
                 RESULT_VARIABLE rc)
 if(NOT rc EQUAL 0)

@@ -6,12 +6,13 @@
 set(CPACK_GENERATOR DEB)
 set(CPACK_PACKAGE_NAME footmbs)
 set(CPACK_PACKAGE_VERSION ${PROJECT_VERSION})
-set(CPACK_PACKAGE_DESCRIPTION_SUMMARY "compile anatomical foot models and cross-check them in two dynamics engines")
+set(CPACK_PACKAGE_DESCRIPTION_SUMMARY "compile anatomical foot models and cross-check them in independent dynamics engines")
 set(CPACK_PACKAGE_DESCRIPTION
   "footmbs compiles anatomical measurements of a human foot, each with its unit and source,
-into a multibody model in SI units, builds it in Simbody and in its own Articulated Body
-Algorithm, cross-checks them under identical loads and reports what is wrong with a model
-and where.")
+into a multibody model in SI units, builds it in its own Articulated Body Algorithm, in
+its own CRBA/RNEA and in Simbody, and in MuJoCo from the MJCF it exports, cross-checks
+them under identical loads and reports what is wrong with a model and where. It exports
+the model as MuJoCo MJCF and as URDF.")
 set(CPACK_PACKAGING_INSTALL_PREFIX /usr)
 set(CPACK_DEBIAN_FILE_NAME DEB-DEFAULT)
 set(CPACK_DEBIAN_PACKAGE_SECTION science)

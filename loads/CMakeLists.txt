@@ -6,5 +6,6 @@ add_library(fmbs_loads STATIC
   src/LoadsJson.cpp
   src/MotFile.cpp
   src/MotImport.cpp
-  src/ModelMatch.cpp)
+  src/ModelMatch.cpp
+  src/SoleRegions.cpp)
 target_link_libraries(fmbs_loads PUBLIC fmbs_model)

@@ -3,6 +3,7 @@ add_library(fmbs_verify STATIC
   Settings.cpp
   Finding.cpp
   Lint.cpp
+  SitePull.cpp
   EngineSet.cpp
   Comparison.cpp
   TermScale.cpp

@@ -15,6 +15,7 @@
 #include "targets/crba/Crba.h"
 #include "verify/JointSpace.h"
 #include "verify/Plausibility.h"
+#include "verify/SitePull.h"
 
 namespace footmbs::verify {
 
@@ -676,7 +677,7 @@ LintResult lintModel(const Model& m, const Settings& s, bool modelInput) {
   return r;
 }
 
-std::vector<Finding> lintLoads(const loads::StanceLoads& l, const Model& m) {
+std::vector<Finding> lintLoads(const loads::StanceLoads& l, const Model& m, const Settings& st) {
   std::vector<Finding> out;
   for (const loads::CurveJump& jmp : l.jumps()) {
     const bool isJoint = m.jointIndex(jmp.owner) >= 0;
@@ -700,6 +701,7 @@ std::vector<Finding> lintLoads(const loads::StanceLoads& l, const Model& m) {
     f.evidence = {{"percent", jmp.percent}, {"size", jmp.size}};
     out.push_back(f);
   }
+  checkSitePull(l, st.samples, out);
   sortFindings(out);
   return out;
 }

@@ -40,7 +40,8 @@ struct LintResult {
 // modelInput: the model was read from a compiled model file, so findings point into
 // that file; otherwise they point into the anatomy through the model's provenance.
 LintResult lintModel(const Model& model, const Settings& settings, bool modelInput = false);
-std::vector<Finding> lintLoads(const loads::StanceLoads& loads, const Model& model);
+// The loads' own checks, sampled where the verifier samples stance (settings.samples).
+std::vector<Finding> lintLoads(const loads::StanceLoads& loads, const Model& model, const Settings& settings);
 
 // Geometry helpers shared with the plausibility checks and fault isolation.
 double distanceToBodyGeometry(const Body& body, const Vec3& p_BoX_B);

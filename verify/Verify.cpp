@@ -64,7 +64,7 @@ LintResult staticChecks(const VerifyInput& in, const Settings& st, Json& r, std:
   LintResult lint = lintModel(m, st, in.input_kind == "model");
   findings = lint.findings;
   if (in.loads) {
-    auto lf = lintLoads(*in.loads, m);
+    auto lf = lintLoads(*in.loads, m, st);
     findings.insert(findings.end(), lf.begin(), lf.end());
   }
   Json hinge = Json::array();

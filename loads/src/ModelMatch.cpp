@@ -1,22 +1,16 @@
 #include "loads/src/ModelMatch.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdio>
 #include <set>
 
 #include "generator/common/InputError.h"
+#include "loads/src/SoleRegions.h"
 
 namespace footmbs::loads {
 namespace {
-
-const char* const kRegions[3] = {"heel", "metatarsal_heads", "toes"};
-
-int regionIndex(const std::string& r) {
-  for (int i = 0; i < 3; ++i)
-    if (r == kRegions[i]) return i;
-  return -1;
-}
 
 std::string fileOf(const StanceLoads& L) { return L.file.empty() ? L.name : L.file; }
 
@@ -134,16 +128,18 @@ void matchJoints(const StanceLoads& in, const Model& model, ModelMatch& out) {
 
 // The model's sites per region, and each one's share of its region's force.
 struct RegionSites {
-  std::vector<int> sites[3];
-  std::vector<double> share[3];
+  std::vector<int> sites[kSoleRegions];
+  std::vector<double> share[kSoleRegions];
+  std::array<bool, kSoleRegions> present{};
 };
 RegionSites regionSites(const Model& model) {
   RegionSites r;
   for (std::size_t s = 0; s < model.sites.size(); ++s) {
-    const int k = regionIndex(model.sites[s].region);
+    const int k = soleRegionIndex(model.sites[s].region);
     if (k >= 0) r.sites[k].push_back(static_cast<int>(s));
   }
-  for (int k = 0; k < 3; ++k) {
+  for (int k = 0; k < kSoleRegions; ++k) {
+    r.present[k] = !r.sites[k].empty();
     double total = 0;
     for (int s : r.sites[k]) total += model.sites[s].peak_grf;
     for (int s : r.sites[k])
@@ -175,12 +171,7 @@ void matchSites(const StanceLoads& in, const Model& model, ModelMatch& out) {
       throw InputError(file, c.pointer, "\"" + site + "\"",
                        "model \"" + model.name + "\" has no contact site of that name, and the loads declare no \"region\" "
                        "to share its force by");
-    const int k = regionIndex(region->second);
-    // The nearest regions the model has sites in (one, or two at the same distance).
-    std::vector<int> to;
-    for (int d = 0; d < 3 && to.empty(); ++d)
-      for (int r : {k - d, k + d})
-        if (r >= 0 && r < 3 && !rs.sites[r].empty() && std::find(to.begin(), to.end(), r) == to.end()) to.push_back(r);
+    const std::vector<int> to = nearestSoleRegions(soleRegionIndex(region->second), rs.present);
     if (to.empty())
       throw InputError(file, c.pointer, "\"" + site + "\"",
                        "model \"" + model.name + "\" declares no site region to place this force in");

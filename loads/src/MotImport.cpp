@@ -2,6 +2,7 @@
 
 #include <Eigen/Dense>
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -11,6 +12,7 @@
 #include "generator/model/Poses.h"
 #include "loads/src/LoadsJson.h"
 #include "loads/src/MotFile.h"
+#include "loads/src/SoleRegions.h"
 
 namespace footmbs::loads {
 
@@ -74,10 +76,12 @@ Plate plateOf(const MotTable& grf, char side, bool require) {
 double at(const std::vector<double>* col, const std::vector<double>& t, double x) { return col ? lerp(t, *col, x) : 0.0; }
 
 // The model's correspondences: which IK column drives which joint, which sites lie in
-// which region of the sole.
+// which region of the sole, and where the force of a region without sites goes.
 struct ModelMap {
   std::vector<std::pair<const Joint*, std::string>> joints;   // joint, IK column
-  std::vector<int> region[3];                                 // heel, metatarsal heads, toes
+  std::vector<int> region[kSoleRegions];                      // heel, metatarsal heads, toes
+  std::vector<double> weight[kSoleRegions];                   // each site's part of its region, by peak_grf
+  std::vector<int> takenBy[kSoleRegions];                     // SoleRegions.h: itself if it has sites
 };
 
 ModelMap mapModel(const Model& m, const std::string& modelFile, char side) {
@@ -89,45 +93,89 @@ ModelMap mapModel(const Model& m, const std::string& modelFile, char side) {
     throw InputError(modelFile, "/joints", "\"" + m.name + "\"",
                      "no joint declares an \"opensim_coordinate\"; the importer maps OpenSim's angles onto the joints "
                      "that do (e.g. \"opensim_coordinate\": \"ankle_angle\" on TC)");
-  const char* names[3] = {"heel", "metatarsal_heads", "toes"};
-  for (std::size_t s = 0; s < m.sites.size(); ++s)
-    for (int r = 0; r < 3; ++r)
-      if (m.sites[s].region == names[r]) map.region[r].push_back(static_cast<int>(s));
-  for (int r = 0; r < 3; ++r)
-    if (map.region[r].empty())
-      throw InputError(modelFile, "/sites", "\"" + m.name + "\"",
-                       std::string("no contact site declares \"region\": \"") + names[r] +
-                           "\"; the importer spreads the measured force over the heel, metatarsal_heads and toes regions");
+  std::array<bool, kSoleRegions> present{};
+  for (std::size_t s = 0; s < m.sites.size(); ++s) {
+    const int r = soleRegionIndex(m.sites[s].region);
+    if (r < 0) continue;
+    map.region[r].push_back(static_cast<int>(s));
+    present[r] = true;
+  }
+  // The centre of pressure must travel from the heel to the forefoot: without either
+  // end the measured moment about the ankle could not be placed on the sole.
+  const char* const rule =
+      "; the importer moves the centre of pressure from the heel sites to the metatarsal_heads or toes sites";
+  if (!present[0])
+    throw InputError(modelFile, "/sites", "\"" + m.name + "\"", std::string("no contact site declares \"region\": \"heel\"") + rule);
+  if (!present[1] && !present[2])
+    throw InputError(modelFile, "/sites", "\"" + m.name + "\"",
+                     std::string("no contact site declares \"region\": \"metatarsal_heads\" or \"toes\"") + rule);
+  for (int r = 0; r < kSoleRegions; ++r) {
+    double total = 0;
+    for (int i : map.region[r]) total += std::max(m.sites[i].peak_grf, 1e-9);
+    for (int i : map.region[r]) map.weight[r].push_back(std::max(m.sites[i].peak_grf, 1e-9) / total);
+    map.takenBy[r] = nearestSoleRegions(r, present);
+  }
   return map;
+}
+
+// What happens to the regions the model has no site in, as a sentence ("" if none).
+std::string foldedRegionsText(const ModelMap& map) {
+  std::string out;
+  for (int r = 0; r < kSoleRegions; ++r) {
+    const std::vector<int>& to = map.takenBy[r];
+    if (to.size() == 1 && to[0] == r) continue;
+    std::string where = to.size() == 1 ? std::string("goes to the ") + kSoleRegionNames[to[0]] + " sites"
+                                       : std::string("goes half to the ") + kSoleRegionNames[to[0]] + " and half to the " +
+                                             kSoleRegionNames[to[1]] + " sites";
+    out += std::string(out.empty() ? "" : " ") + "The model has no " + kSoleRegionNames[r] + " site: that region's share " +
+           where + ", and the centre of pressure's path with it.";
+  }
+  return out;
 }
 
 // The site forces f_s (in G, on the foot) that sum to F and whose moment about A is M,
 // as close to the lever-rule shares as the moment allows: minimise
 // sum_s |f_s - share_s F|^2 / w_s subject to both sums, w_s = share_s + a small floor
-// (so that an unloaded site can still take part of a couple).
-std::vector<Vec3> spread(const std::vector<Vec3>& r_AS_G, const std::vector<double>& share, const Vec3& F, const Vec3& M) {
+// (so that an unloaded site can still take part of a couple). Sites on one line carry
+// no moment about it (a two-site foot: heel and ball). Then the sum of forces is still
+// met exactly and the moment in the least-squares sense: the part of M about that line
+// is left out. That needs the moments taken about a point of the line, so they are
+// taken about the sites' centroid C (any point gives the same forces when every
+// constraint can be met).
+std::vector<Vec3> spread(const std::vector<Vec3>& r_AS_G, const std::vector<double>& share, const Vec3& F, const Vec3& M_A_G) {
   const int n = static_cast<int>(r_AS_G.size());
   std::vector<Vec3> f(n);
-  Vec3 m0 = Vec3::Zero();
-  for (int s = 0; s < n; ++s) {
-    f[s] = share[s] * F;
-    m0 += r_AS_G[s].cross(f[s]);
-  }
+  Vec3 p_AC_G = Vec3::Zero();
+  for (int s = 0; s < n; ++s) p_AC_G += r_AS_G[s] / static_cast<double>(n);
+  Vec3 m0_C = Vec3::Zero();
+  double reach = 0;   // m: the rows of moments are divided by it, so that N and N m weigh alike
   Eigen::Matrix<double, 6, Eigen::Dynamic> A(6, 3 * n);
   Eigen::VectorXd w(3 * n);
   for (int s = 0; s < n; ++s) {
+    f[s] = share[s] * F;
+    const Vec3 r = r_AS_G[s] - p_AC_G;
+    m0_C += r.cross(f[s]);
+    reach = std::max(reach, r.norm());
     Mat3 cross;
-    const Vec3& r = r_AS_G[s];
     cross << 0, -r.z(), r.y(), r.z(), 0, -r.x(), -r.y(), r.x(), 0;
     A.block<3, 3>(0, 3 * s) = Mat3::Identity();
     A.block<3, 3>(3, 3 * s) = cross;
     w.segment<3>(3 * s).setConstant(share[s] + 0.05);
   }
+  if (!(reach > 0)) reach = 1;
+  A.bottomRows<3>() /= reach;
+  const Vec3 M_C_G = M_A_G - p_AC_G.cross(F);
   Eigen::Matrix<double, 6, 1> b;
-  b << Vec3::Zero(), M - m0;
-  const Eigen::MatrixXd AW = A * w.asDiagonal();
-  const Eigen::Matrix<double, 6, 6> G = AW * A.transpose();
-  const Eigen::VectorXd d = w.asDiagonal() * (A.transpose() * G.ldlt().solve(b));
+  b << Vec3::Zero(), (M_C_G - m0_C) / reach;
+  const Eigen::Matrix<double, 6, 6> G = A * w.asDiagonal() * A.transpose();
+  // G's pseudo-inverse: directions it does not reach (eigenvalues at rounding level
+  // against the largest) take no force.
+  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix<double, 6, 6>> eig(G);
+  const Eigen::Matrix<double, 6, 1>& lambda = eig.eigenvalues();
+  const double cut = 1e-12 * lambda.cwiseAbs().maxCoeff();
+  Eigen::Matrix<double, 6, 1> y = eig.eigenvectors().transpose() * b;
+  for (int i = 0; i < 6; ++i) y[i] = lambda[i] > cut ? y[i] / lambda[i] : 0.0;
+  const Eigen::VectorXd d = w.asDiagonal() * (A.transpose() * (eig.eigenvectors() * y));
   for (int s = 0; s < n; ++s) f[s] += d.segment<3>(3 * s);
   return f;
 }
@@ -277,7 +325,8 @@ MotImportResult importMot(const std::string& ikPath, const std::string& grfPath,
   const std::size_t nSites = model.sites.size();
   std::vector<std::vector<double>> fx(nSites, std::vector<double>(N)), fy = fx, fz = fx;
   const double mh = kMetatarsalHeadFraction;
-  double peakMoment = 0;
+  double peakMoment = 0, peakPush = 0, pullPercent = 0;
+  std::size_t pullSite = 0;
   for (int k = 0; k < N; ++k) {
     Eigen::VectorXd q = Eigen::VectorXd::Zero(model.nq);
     for (const Joint& j : model.joints)
@@ -287,21 +336,27 @@ MotImportResult importMot(const std::string& ikPath, const std::string& grfPath,
     const Vec3 p_GoA_G = poses.front().p_GoBo_G;   // the ankle: the base body's origin
     const std::vector<Vec3> sites = sitePositions(model, q);
     // Region anchors (peak-weighted) and each site's lever-rule share.
-    Vec3 anchor[3];
+    Vec3 anchor[kSoleRegions];
     std::vector<double> share(nSites, 0.0);
     const double s = std::clamp(progression(tk[k]) / R.cop_travel, 0.0, 1.0);
-    const double regionShare[3] = {s <= mh ? 1 - s / mh : 0, s <= mh ? s / mh : 1 - (s - mh) / (1 - mh),
+    const double regionShare[kSoleRegions] = {s <= mh ? 1 - s / mh : 0, s <= mh ? s / mh : 1 - (s - mh) / (1 - mh),
                                    s <= mh ? 0 : (s - mh) / (1 - mh)};
-    for (int r = 0; r < 3; ++r) {
-      double total = 0;
-      for (int i : map.region[r]) total += std::max(model.sites[i].peak_grf, 1e-9);
+    for (int r = 0; r < kSoleRegions; ++r) {
       anchor[r].setZero();
-      for (int i : map.region[r]) {
-        const double wgt = std::max(model.sites[i].peak_grf, 1e-9) / total;
-        anchor[r] += wgt * sites[i];
-        share[i] = regionShare[r] * wgt;
-      }
+      for (std::size_t j = 0; j < map.region[r].size(); ++j) anchor[r] += map.weight[r][j] * sites[map.region[r][j]];
     }
+    // A region without sites: its share goes where SoleRegions.h says, and so does its
+    // point on the centre of pressure's path (the mean of the regions that take it).
+    for (int r = 0; r < kSoleRegions; ++r) {
+      const std::vector<int>& to = map.takenBy[r];
+      if (to.size() == 1 && to[0] == r) continue;
+      anchor[r].setZero();
+      for (int t : to) anchor[r] += anchor[t] / static_cast<double>(to.size());
+    }
+    for (int r = 0; r < kSoleRegions; ++r)
+      for (int t : map.takenBy[r])
+        for (std::size_t j = 0; j < map.region[t].size(); ++j)
+          share[map.region[t][j]] += regionShare[r] / static_cast<double>(map.takenBy[r].size()) * map.weight[t][j];
     // The centre of pressure on the sole: along the regions by s, across by its
     // measured lateral shift since heel strike.
     Vec3 P = s <= mh ? Vec3(anchor[0] + (s / mh) * (anchor[1] - anchor[0]))
@@ -323,6 +378,9 @@ MotImportResult importMot(const std::string& ikPath, const std::string& grfPath,
     }
     R.max_moment_residual = std::max(R.max_moment_residual, (moment - M_A_G).norm());
     peakMoment = std::max(peakMoment, M_A_G.norm());
+    peakPush = std::max(peakPush, -F_G.z());
+    for (std::size_t i = 0; i < nSites; ++i)
+      if (f[i].z() > R.max_site_pull) R.max_site_pull = f[i].z(), pullSite = i, pullPercent = pct[k];
   }
   const std::string spreadSource = ", " + spanText + ", spread over the sites keeping the force and its moment about the ankle";
   for (std::size_t i = 0; i < nSites; ++i) {
@@ -372,6 +430,25 @@ MotImportResult importMot(const std::string& ikPath, const std::string& grfPath,
       "force components, the centre of pressure along and across the foot, the free moment) is spread over the sites so "
       "that its total and its moment about the ankle are kept (docs/loads.md); walking direction " +
       fmt("%+g X, belt speed %.4f m/s, COP travel relative to the foot %.4f m.", d, R.belt_speed, R.cop_travel);
+  const std::string folded = foldedRegionsText(map);
+  if (!folded.empty()) L.description += " " + folded;
+  // Only sites on one line leave a residual (spread()); rounding stays far below this.
+  const bool collinear = R.max_moment_residual > 1e-9 * peakMoment;
+  const std::string lost = "The contact sites lie on one line, and forces at them carry no moment about it: up to " +
+                           fmt("%.3g", R.max_moment_residual) +
+                           " N m of the moment about the ankle (its part about that line) is left out.";
+  if (collinear) L.description += " " + lost;
+  // A site that pulls harder than the whole measured force pushes is no contact: the
+  // sites are too narrow across for the moment, and the forces between the foot's
+  // segments (hence the torques of the joints between the sites) are not to be trusted.
+  const bool hauls = R.max_site_pull > peakPush;
+  const std::string haul = "Site " + model.sites[pullSite].name + " pulls the foot down with up to " +
+                           fmt("%.0f N (at %.0f %% of the span)", R.max_site_pull, pullPercent) +
+                           ", more than the whole measured force pushes it up (" + fmt("%.0f N", peakPush) +
+                           "): the sites lie too close to one line to carry the measured moment about the ankle with "
+                           "forces of its size, so the forces they share between the foot's segments, and the torques "
+                           "of the joints between those segments, are not to be trusted.";
+  if (hauls) L.description += " " + haul;
   L.sources = {ikName + " (FNV-1a " + fnv1a64Hex(ikText) + ")", grfName + " (FNV-1a " + fnv1a64Hex(grfText) + ")",
                "model " + model.name + " (" + (model.anatomy_hash.empty() ? baseName(modelFile) : "anatomy FNV-1a " + model.anatomy_hash) + ")"};
 
@@ -397,7 +474,13 @@ MotImportResult importMot(const std::string& ikPath, const std::string& grfPath,
   if (!plate.vz || !plate.pz || !plate.ty)
     rep += "  note: no " + std::string(!plate.vz ? plate.prefix + "vz " : "") + (!plate.pz ? plate.prefix + "pz " : "") +
            (!plate.ty ? plate.torquePrefix + "y " : "") + "column: taken as 0\n";
+  if (!folded.empty()) rep += "  note: " + folded + "\n";
   rep += fmt("  moment about the ankle up to %.1f N m, kept by the spread to %.2g N m\n", peakMoment, R.max_moment_residual);
+  if (collinear) rep += "  note: " + lost + "\n";
+  if (R.max_site_pull > 0)
+    rep += "  largest pull of a site: " + fmt("%.1f N", R.max_site_pull) + " (" + model.sites[pullSite].name +
+           fmt(", at %.0f %%); the largest push of the floor: %.0f N\n", pullPercent, peakPush);
+  if (hauls) rep += "  warning: " + haul + "\n";
   if (L.body_mass > 0) rep += fmt("  body mass %.1f kg (", L.body_mass) + L.body_mass_source + ")\n";
   return R;
 }

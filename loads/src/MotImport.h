@@ -26,13 +26,17 @@
 // shift since heel strike. s = u / u(t1) in [0, 1] places it on the model's sole: the
 // heel sites at s = 0, the metatarsal-head sites at s = kMetatarsalHeadFraction and the
 // toe sites at s = 1 (Model sites' "region"), at the ground under them (the site points
-// lowered by their tissue thickness), in the pose of the angles at that instant.
+// lowered by their tissue thickness), in the pose of the angles at that instant. The
+// model needs heel sites and metatarsal-head or toe sites; a region without sites gives
+// its share and its point on that path to the nearest region it has (SoleRegions.h),
+// e.g. a heel-and-ball foot's COP stays under the ball from s = kMetatarsalHeadFraction.
 //
 // The spread: the lever rule between those three regions (within a region in proportion
 // to the sites' peak_grf) gives each site its share of the force vector; a least-norm
 // correction, weighted by the shares, then moves force between the sites until their
 // moment about the ankle (the base body's origin) equals the measured one,
-// (P - A) x F + M_free. The total force is the measured one by construction.
+// (P - A) x F + M_free. The total force is the measured one by construction. Sites on
+// one line cannot carry the moment about it; that part is left out, and said so.
 #include <string>
 #include <vector>
 
@@ -64,6 +68,7 @@ struct MotImportResult {
   double t0 = 0, t1 = 0;              // the span of the loads (the widened stance), s
   double walking_direction = 1, belt_speed = 0, cop_travel = 0;  // -, m/s, m (relative to the foot)
   double max_moment_residual = 0;     // N m: |sum of site moments - measured| after the spread
+  double max_site_pull = 0;           // N: the largest downward force of a site (0: none pulls)
   std::string report;                 // lines for the user: phases, ranges, peaks
 };
 

@@ -6,6 +6,7 @@
 
 #include <Eigen/Geometry>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
@@ -76,9 +77,9 @@ void expectError(F&& f, const std::string& file, const std::string& where, const
 }
 
 // The model's joint angles of one sample, in the model's q.
-Eigen::VectorXd poseAt(const Sample& s) {
-  Eigen::VectorXd q = Eigen::VectorXd::Zero(model().nq);
-  for (const auto& [joint, v] : s.q) q[model().joints[model().jointIndex(joint)].q_index] = v;
+Eigen::VectorXd poseAt(const Sample& s, const Model& m) {
+  Eigen::VectorXd q = Eigen::VectorXd::Zero(m.nq);
+  for (const auto& [joint, v] : s.q) q[m.joints[m.jointIndex(joint)].q_index] = v;
   return q;
 }
 
@@ -88,14 +89,14 @@ struct Resultant {
   Vec3 force = Vec3::Zero(), moment = Vec3::Zero(), ankle = Vec3::Zero();
   std::vector<Vec3> sites;
 };
-Resultant resultant(const StanceLoads& L, double pct) {
+Resultant resultant(const StanceLoads& L, double pct, const Model& m = model()) {
   const Sample s = sample(L, pct);
-  const Eigen::VectorXd q = poseAt(s);
+  const Eigen::VectorXd q = poseAt(s, m);
   Resultant r;
-  r.ankle = footmbs::bodyPoses(model(), q).front().p_GoBo_G;
-  r.sites = footmbs::sitePositions(model(), q);
-  for (std::size_t i = 0; i < model().sites.size(); ++i) {
-    const std::string& n = model().sites[i].name;
+  r.ankle = footmbs::bodyPoses(m, q).front().p_GoBo_G;
+  r.sites = footmbs::sitePositions(m, q);
+  for (std::size_t i = 0; i < m.sites.size(); ++i) {
+    const std::string& n = m.sites[i].name;
     const Vec3 f(s.shear.at(n).x(), s.shear.at(n).y(), -s.grf.at(n));
     r.force += f;
     r.moment += (r.sites[i] - r.ankle).cross(f);
@@ -182,30 +183,44 @@ TEST_CASE("import: the declared coordinates' angles over the stance widened to z
   CHECK(R.report.find("(no IK)") != std::string::npos);
 }
 
-TEST_CASE("import: the sites carry the whole measured force and its moment about the ankle", "[mot][import]") {
-  const auto R = import(grfFile());
+namespace {
+
+// The default model without the contact sites of one region of the sole.
+Model withoutRegion(const std::string& region) {
+  Model m = model();
+  m.sites.erase(std::remove_if(m.sites.begin(), m.sites.end(), [&](const footmbs::ContactSite& s) { return s.region == region; }),
+                m.sites.end());
+  return m;
+}
+
+// The sites of an import onto `m` against the designed data, sample by sample: the
+// whole force, and its moment about the ankle. The centre of pressure (docs/loads.md):
+// s, its heel-to-toe-off travel relative to the foot, on the line through the regions'
+// peak-weighted centres (heel at 0, metatarsal heads at 0.7, toes at 1; a region
+// without sites takes the place of the nearest one the model has, or the midpoint of
+// two as near), shifted across by the lateral COP's travel since heel strike; the free
+// moment about lab Y is one about -z in G. Checked while the COP dwells near the heads
+// (50-90 % of the designed stance), where s is known in closed form. With all sites on
+// one line (`collinear`) the part of the moment about that line cannot be carried:
+// there the sites' moment about the line must be zero, and the rest the data's.
+void checkSpread(const Model& m, const MotImportResult& R, bool collinear) {
   const StanceLoads& L = R.loads;
-  REQUIRE(L.shear.size() == model().sites.size());
+  REQUIRE(L.shear.size() == m.sites.size());
   const ft::Lateral lat;
   // The importer's own heel strike and toe-off (linear between 1 kHz samples).
   const double t0 = R.phases[0].t0, t1 = R.phases[0].t1;
   const auto tauD = [&](double t) { return (t - 0.5) / 0.8; };
   int dwell = 0;
+  double lost = 0;
   for (int k = 0; k <= 100; ++k) {
     const double t = 0.5 + k / 100.0 * 0.8;
     INFO("at " << k << " %");
-    const Resultant res = resultant(L, k);
+    const Resultant res = resultant(L, k, m);
     // The force in G: x forward (+X), y lateral (+Z for a right foot), z down (-Y).
     const Vec3 F(ft::forceX(ft::kRightStances, t), ft::forceZ(ft::kRightStances, t, lat), -ft::force(ft::kRightStances, t));
     CHECK_THAT(res.force.x(), WithinAbs(F.x(), 1e-6));
     CHECK_THAT(res.force.y(), WithinAbs(F.y(), 1e-6));
     CHECK_THAT(res.force.z(), WithinAbs(F.z(), 1e-6));
-    // The centre of pressure on the sole (docs/loads.md): s, its heel-to-toe-off travel
-    // relative to the foot, on the line through the regions' peak-weighted centres
-    // (heel at 0, metatarsal heads at 0.7, toes at 1), shifted across by the lateral
-    // COP's travel since heel strike; the free moment about lab Y is one about -z in G.
-    // Checked while the COP dwells near the heads (50-90 % of the designed stance),
-    // where s is known in closed form.
     const double tau = tauD(t);
     if (tau < 0.52 || tau > 0.88) continue;
     ++dwell;
@@ -214,23 +229,74 @@ TEST_CASE("import: the sites carry the whole measured force and its moment about
     Vec3 anchor[3] = {Vec3::Zero(), Vec3::Zero(), Vec3::Zero()};
     double weight[3] = {0, 0, 0};
     const char* regions[3] = {"heel", "metatarsal_heads", "toes"};
-    for (std::size_t i = 0; i < model().sites.size(); ++i)
+    for (std::size_t i = 0; i < m.sites.size(); ++i)
       for (int g = 0; g < 3; ++g)
-        if (model().sites[i].region == regions[g]) {
-          anchor[g] += model().sites[i].peak_grf * res.sites[i];
-          weight[g] += model().sites[i].peak_grf;
+        if (m.sites[i].region == regions[g]) {
+          anchor[g] += m.sites[i].peak_grf * res.sites[i];
+          weight[g] += m.sites[i].peak_grf;
         }
-    for (int g = 0; g < 3; ++g) anchor[g] /= weight[g];
+    for (int g = 0; g < 3; ++g)
+      if (weight[g] > 0) anchor[g] /= weight[g];
+    REQUIRE(weight[0] > 0);
+    if (weight[2] == 0) anchor[2] = anchor[1];
+    if (weight[1] == 0) anchor[1] = (anchor[0] + anchor[2]) / 2;
     REQUIRE(sTravel > 0.7);
     Vec3 P = anchor[1] + (sTravel - 0.7) / 0.3 * (anchor[2] - anchor[1]);
     P.y() = anchor[0].y() + ft::copZ(ft::kRightStances, t, lat) - ft::copZ(ft::kRightStances, t0, lat);
     const Vec3 M = (P - res.ankle).cross(F) + Vec3(0, 0, -ft::torqueY(ft::kRightStances, t, lat));
     // The belt speed is a least-squares estimate from the lab COP: the moment is kept to
     // that of a COP within 2 micrometres of the rule's point.
-    for (int a = 0; a < 3; ++a) CHECK_THAT(res.moment[a], WithinAbs(M[a], 2e-6 * F.norm()));
+    Vec3 kept = M - res.moment;
+    if (collinear) {
+      const Vec3 u = (res.sites[1] - res.sites[0]).normalized();
+      const Vec3 about0 = res.moment - (res.sites[0] - res.ankle).cross(F);
+      CHECK(std::abs(about0.dot(u)) <= 1e-12 * F.norm() * (res.sites[0] - res.ankle).norm());
+      lost = std::max(lost, std::abs(kept.dot(u)));
+      kept -= kept.dot(u) * u;
+    }
+    for (int a = 0; a < 3; ++a) CHECK_THAT(kept[a], WithinAbs(0, 2e-6 * F.norm()));
   }
   CHECK(dwell > 20);
-  CHECK(R.max_moment_residual < 1e-9);
+  if (!collinear) CHECK(R.max_moment_residual < 1e-9);
+  // What is left out is the data's moment about the line, and the import says how much.
+  if (collinear) {
+    CHECK(lost > 1);
+    CHECK(R.max_moment_residual >= lost * (1 - 1e-9));
+    CHECK(R.report.find("lie on one line") != std::string::npos);
+    CHECK(R.loads.description.find("lie on one line") != std::string::npos);
+  }
+}
+
+}  // namespace
+
+TEST_CASE("import: the sites carry the whole measured force and its moment about the ankle", "[mot][import]") {
+  checkSpread(model(), import(grfFile()), false);
+}
+
+TEST_CASE("import: a region without sites gives its share, and its place on the COP's path, to the nearest one",
+          "[mot][import]") {
+  for (const char* region : {"toes", "metatarsal_heads"}) {
+    INFO("without " << region);
+    const Model m = withoutRegion(region);
+    const MotImportResult R = importMot(ikFile(), grfFile(), m, "reduced.json", {});
+    // Without the heads, the default foot keeps two sites, TCN and MP: on one line.
+    checkSpread(m, R, m.sites.size() == 2);
+    const std::string note = std::string("has no ") + region + " site";
+    CHECK(R.report.find(note) != std::string::npos);
+    CHECK(R.loads.description.find(note) != std::string::npos);
+  }
+  // Nothing said of a model with every region.
+  CHECK(import(grfFile()).report.find("site: that region's share") == std::string::npos);
+}
+
+TEST_CASE("import: a heel-and-ball foot keeps the force and the moment it can carry, and says what it leaves out",
+          "[mot][import]") {
+  Model m = model();
+  m.sites.erase(std::remove_if(m.sites.begin(), m.sites.end(),
+                               [](const footmbs::ContactSite& s) { return s.name != "TCN" && s.name != "3T"; }),
+                m.sites.end());
+  REQUIRE(m.sites.size() == 2);
+  checkSpread(m, importMot(ikFile(), grfFile(), m, "two-sites.json", {}), true);
 }
 
 TEST_CASE("import: where the foot stands on the plate changes nothing; its lateral motion and free moment do",
@@ -385,10 +451,15 @@ TEST_CASE("bad .mot input: FILE:LINE or FILE:LINE:COL, value and rule", "[mot][b
   Model bare = model();
   for (auto& j : bare.joints) j.opensim_coordinate.clear();
   expectError([&] { importMot(ikFile(), grfFile(), bare, "bare.json", {}); }, "bare.json", "/joints", "opensim_coordinate");
-  bare = model();
-  for (auto& s : bare.sites)
-    if (s.region == "toes") s.region.clear();
-  expectError([&] { importMot(ikFile(), grfFile(), bare, "bare.json", {}); }, "bare.json", "/sites", "\"toes\"");
+  // Nor one whose sole has no heel, or no forefoot: the COP could not travel along it.
+  const Model noHeel = withoutRegion("heel");
+  expectError([&] { importMot(ikFile(), grfFile(), noHeel, "bare.json", {}); }, "bare.json", "/sites", "\"heel\"");
+  bare = withoutRegion("toes");
+  bare.sites.erase(std::remove_if(bare.sites.begin(), bare.sites.end(),
+                                  [](const footmbs::ContactSite& s) { return s.region == "metatarsal_heads"; }),
+                   bare.sites.end());
+  expectError([&] { importMot(ikFile(), grfFile(), bare, "bare.json", {}); }, "bare.json", "/sites",
+              "\"metatarsal_heads\" or \"toes\"");
 }
 
 TEST_CASE("real subject01 files: stance phases, angle ranges, force peaks and body mass of the data README", "[mot][real]") {

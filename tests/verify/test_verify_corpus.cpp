@@ -369,3 +369,43 @@ TEST_CASE("corpus: given torques that do not balance the loads are a finding abo
   CHECK(r.results["verdict"]["text"].get<std::string>().find("loads file's own") != std::string::npos);
   checkProse(r.results);
 }
+
+TEST_CASE("corpus: a site that pulls the foot down harder than the floor pushes it up (a loads warning)") {
+  const std::string dir = scratchDir("corpus-pull");
+  Json l = readJson(sourcePath("loads/stance-synthetic.json"));
+  l["$schema"] = sourcePath("schema/loads.schema.json");
+  // The largest total push of the default loads, at their own knots (all sites share them).
+  double push = 0;
+  const std::size_t knots = l["sites"]["3T"]["grf"]["value"].size();
+  for (std::size_t k = 0; k < knots; ++k) {
+    double total = 0;
+    for (const auto& [site, s] : l["sites"].items()) total += s["grf"]["value"][k].get<double>();
+    push = std::max(push, total);
+  }
+  REQUIRE(push > 500);
+  // 3T pulls at mid-stance with 1.5 times that push, and 2T pushes back as much: the same
+  // resultant force, a couple added.
+  const std::size_t mid = knots / 2;
+  l["sites"]["3T"]["grf"]["value"][mid] = l["sites"]["3T"]["grf"]["value"][mid].get<double>() - 1.5 * push;
+  l["sites"]["2T"]["grf"]["value"][mid] = l["sites"]["2T"]["grf"]["value"][mid].get<double>() + 1.5 * push;
+  const VerifyRun r = runVerify("anatomy/scott-winter-1993.json", "pull", std::string(kQuick) + " --loads " +
+                                                                            shellQuote(write(dir, "pull.json", l)));
+  INFO(r.cli.out << r.cli.err);
+  int pulls = 0;
+  for (const Json& f : r.results["findings"]) {
+    if (f["code"] != "site-pull") continue;
+    ++pulls;
+    CHECK(f["severity"] == "warning");
+    CHECK(f["load"] == "3T");
+    CHECK(f["pointer"] == "/sites/3T/grf");
+    CHECK(f["input"] == "loads");
+    CHECK(f["evidence"]["pull"].get<double>() > push);
+  }
+  CHECK(pulls == 1);
+  // A warning about the loads: the model has no fault, so verify still passes.
+  CHECK(r.cli.status == 0);
+  checkProse(r.results);
+  // The default loads themselves raise none (their sites only push).
+  const VerifyRun d = runVerify("anatomy/scott-winter-1993.json", "pull-default", kQuick);
+  for (const Json& f : d.results["findings"]) CHECK(f["code"] != "site-pull");
+}

@@ -1,6 +1,7 @@
 // Real gait data: subject01's three right stances (../shared/data), imported onto the
 // default foot and verified with derived torques, exit 0, with ankle moments of the size
-// gait studies publish and no jump at any stance edge.
+// gait studies publish and no jump at any stance edge; the first stance on the seed's
+// other three feet too, where a missing region and a narrow sole are said, not hidden.
 #include <catch2/catch.hpp>
 
 #include <cstdlib>
@@ -13,12 +14,22 @@
 using namespace footmbs;
 using namespace footmbs::test;
 
-TEST_CASE("real gait: each of subject01's three stances verifies clean on the default foot") {
+namespace {
+
+// subject01's folder, or "" where ../shared is absent by design (FOOTMBS_NO_SHARED_DATA).
+std::string subjectData() {
   const std::string data = sharedPath("data/opensim-subject01");
-  if (!std::filesystem::exists(data + "/subject01_walk1_grf.mot")) {
-    if (std::getenv("FOOTMBS_NO_SHARED_DATA")) return;
+  if (std::filesystem::exists(data + "/subject01_walk1_grf.mot")) return data;
+  if (!std::getenv("FOOTMBS_NO_SHARED_DATA"))
     FAIL(data << " is missing (set FOOTMBS_NO_SHARED_DATA=1 where it is absent by design)");
-  }
+  return "";
+}
+
+}  // namespace
+
+TEST_CASE("real gait: each of subject01's three stances verifies clean on the default foot") {
+  const std::string data = subjectData();
+  if (data.empty()) return;
   const std::string dir = scratchDir("real-gait");
   for (int stance = 1; stance <= 3; ++stance) {
     INFO("stance " << stance);
@@ -53,5 +64,50 @@ TEST_CASE("real gait: each of subject01's three stances verifies clean on the de
     const std::string md = slurp(r.dir + "/report.md");
     CHECK(md.find("## Joint torques") != std::string::npos);
     CHECK(md.find("max τ (N m/kg)") != std::string::npos);
+  }
+}
+
+TEST_CASE("real gait: subject01's first stance on the seed's other feet") {
+  const std::string data = subjectData();
+  if (data.empty()) return;
+  const std::string dir = scratchDir("real-gait-feet");
+  struct Foot {
+    const char* name;
+    bool ankle;      // a TC joint (Gilchrist's foot hangs free from the leg's wrench)
+    bool narrow;     // sites along the midline only: the spread builds couples
+    const char* note;
+  };
+  for (const Foot& foot : {Foot{"gilchrist-winter-1996", false, true, nullptr},
+                           Foot{"guenther-1997", true, false, "has no toes site"},
+                           Foot{"morlock-1989", true, false, nullptr}}) {
+    INFO(foot.name);
+    const std::string anatomy = std::string("anatomy/") + foot.name + ".json", loads = dir + "/" + foot.name + ".json";
+    const CliRun imp = runCli("loads import-mot " + shellQuote(data + "/subject01_walk1_ik.mot") + " " +
+                                  shellQuote(data + "/subject01_walk1_grf.mot") + " --model " + anatomy + " -o " +
+                                  shellQuote(loads),
+                              std::string("real-feet-import-") + foot.name);
+    INFO(imp.out << imp.err);
+    REQUIRE(imp.status == 0);
+    if (foot.note) CHECK(imp.out.find(foot.note) != std::string::npos);
+    const VerifyRun r = runVerify(anatomy, std::string("real-feet-") + foot.name, "--loads " + shellQuote(loads));
+    INFO(r.cli.out << r.cli.err);
+    CHECK(r.cli.status == 0);
+    bool pulls = false;
+    for (const auto& f : r.results["findings"]) {
+      INFO(f.dump());
+      CHECK(f["severity"] != "error");
+      pulls = pulls || f["code"] == "site-pull";
+    }
+    // Only the foot whose sites lie along one line needs pulls beyond the measured force.
+    CHECK(pulls == foot.narrow);
+    CHECK(pulls == (imp.out.find("warning: Site") != std::string::npos));
+    checkProse(r.results);
+    CHECK(smallestMargin(r.results) > 10);
+    if (!foot.ankle) continue;
+    const Json& t = r.results["stance"]["torques"];
+    const double perKg = -numberFromJson(t["peaks"]["TC"]["min"]) / numberFromJson(t["body_mass"]);
+    INFO("TC peak " << perKg << " N m/kg");
+    CHECK(perKg > 1.2);
+    CHECK(perKg < 1.6);
   }
 }
