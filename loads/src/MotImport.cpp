@@ -136,25 +136,29 @@ std::string foldedRegionsText(const ModelMap& map) {
 // The site forces f_s (in G, on the foot) that sum to F and whose moment about A is M,
 // as close to the lever-rule shares as the moment allows: minimise
 // sum_s |f_s - share_s F|^2 / w_s subject to both sums, w_s = share_s + a small floor
-// (so that an unloaded site can still take part of a couple). Sites on one line carry
-// no moment about it (a two-site foot: heel and ball). Then the sum of forces is still
-// met exactly and the moment in the least-squares sense: the part of M about that line
-// is left out. That needs the moments taken about a point of the line, so they are
-// taken about the sites' centroid C (any point gives the same forces when every
-// constraint can be met).
-std::vector<Vec3> spread(const std::vector<Vec3>& r_AS_G, const std::vector<double>& share, const Vec3& F, const Vec3& M_A_G) {
+// (so that an unloaded site can still take part of a couple). The Lagrange system
+// G lambda = b, G = A W A^T, is solved for the force rows exactly and for the moment
+// rows through their Schur complement S (3 x 3, moment axes as its eigenvectors), so
+// that a moment axis can be left out while the sum of forces stays exact. An axis is
+// left out when the sites cannot carry it: S's eigenvalue at rounding level (sites on
+// one line carry no moment about it), or the moment about it needing a site to pull
+// the foot down harder than the floor pushes it up (sites close to one line: couples of
+// kilonewtons), weakest axis first; what is left out shows in the forces' own moment.
+std::vector<Vec3> spread(const std::vector<Vec3>& r_AS_G, const std::vector<double>& share, const Vec3& F,
+                         const Vec3& M_A_G) {
   const int n = static_cast<int>(r_AS_G.size());
-  std::vector<Vec3> f(n);
+  // Moments about the sites' centroid C: smaller lever arms, the same forces.
   Vec3 p_AC_G = Vec3::Zero();
   for (int s = 0; s < n; ++s) p_AC_G += r_AS_G[s] / static_cast<double>(n);
+  std::vector<Vec3> f0(n);
   Vec3 m0_C = Vec3::Zero();
-  double reach = 0;   // m: the rows of moments are divided by it, so that N and N m weigh alike
+  double reach = 0;   // m: the moment rows are divided by it, so that N and N m weigh alike
   Eigen::Matrix<double, 6, Eigen::Dynamic> A(6, 3 * n);
   Eigen::VectorXd w(3 * n);
   for (int s = 0; s < n; ++s) {
-    f[s] = share[s] * F;
+    f0[s] = share[s] * F;
     const Vec3 r = r_AS_G[s] - p_AC_G;
-    m0_C += r.cross(f[s]);
+    m0_C += r.cross(f0[s]);
     reach = std::max(reach, r.norm());
     Mat3 cross;
     cross << 0, -r.z(), r.y(), r.z(), 0, -r.x(), -r.y(), r.x(), 0;
@@ -164,19 +168,31 @@ std::vector<Vec3> spread(const std::vector<Vec3>& r_AS_G, const std::vector<doub
   }
   if (!(reach > 0)) reach = 1;
   A.bottomRows<3>() /= reach;
-  const Vec3 M_C_G = M_A_G - p_AC_G.cross(F);
-  Eigen::Matrix<double, 6, 1> b;
-  b << Vec3::Zero(), (M_C_G - m0_C) / reach;
+  // The shares already sum to F: only the moment rows have a right-hand side.
+  const Vec3 bM = (M_A_G - p_AC_G.cross(F) - m0_C) / reach;
   const Eigen::Matrix<double, 6, 6> G = A * w.asDiagonal() * A.transpose();
-  // G's pseudo-inverse: directions it does not reach (eigenvalues at rounding level
-  // against the largest) take no force.
-  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix<double, 6, 6>> eig(G);
-  const Eigen::Matrix<double, 6, 1>& lambda = eig.eigenvalues();
-  const double cut = 1e-12 * lambda.cwiseAbs().maxCoeff();
-  Eigen::Matrix<double, 6, 1> y = eig.eigenvectors().transpose() * b;
-  for (int i = 0; i < 6; ++i) y[i] = lambda[i] > cut ? y[i] / lambda[i] : 0.0;
-  const Eigen::VectorXd d = w.asDiagonal() * (A.transpose() * (eig.eigenvectors() * y));
-  for (int s = 0; s < n; ++s) f[s] += d.segment<3>(3 * s);
+  const Mat3 GFF = G.topLeftCorner<3, 3>(), GFM = G.topRightCorner<3, 3>(), GMM = G.bottomRightCorner<3, 3>();
+  const Mat3 GFFinvGFM = GFF.ldlt().solve(GFM);   // G_FF = (sum w) 1: never singular
+  const Mat3 S = GMM - GFM.transpose() * GFFinvGFM;
+  const Eigen::SelfAdjointEigenSolver<Mat3> eig(S);   // ascending: the weakest axis first
+  const Vec3 sigma = eig.eigenvalues(), y = eig.eigenvectors().transpose() * bM;
+  const double cut = 1e-12 * sigma.cwiseAbs().maxCoeff();
+  const double push = std::max(0.0, -F.z());   // z points down: the floor pushes along -z
+  std::vector<Vec3> f(n);
+  for (int first = 0; first <= 3; ++first) {
+    Vec3 yk = Vec3::Zero();
+    for (int i = first; i < 3; ++i) yk[i] = sigma[i] > cut ? y[i] / sigma[i] : 0.0;
+    const Vec3 lambdaM = eig.eigenvectors() * yk;
+    Eigen::Matrix<double, 6, 1> lambda;
+    lambda << -GFFinvGFM * lambdaM, lambdaM;
+    const Eigen::VectorXd d = w.asDiagonal() * (A.transpose() * lambda);
+    double pull = 0;
+    for (int s = 0; s < n; ++s) {
+      f[s] = f0[s] + d.segment<3>(3 * s);
+      pull = std::max(pull, f[s].z());
+    }
+    if (pull <= push) break;
+  }
   return f;
 }
 
@@ -325,7 +341,7 @@ MotImportResult importMot(const std::string& ikPath, const std::string& grfPath,
   const std::size_t nSites = model.sites.size();
   std::vector<std::vector<double>> fx(nSites, std::vector<double>(N)), fy = fx, fz = fx;
   const double mh = kMetatarsalHeadFraction;
-  double peakMoment = 0, peakPush = 0, pullPercent = 0;
+  double peakMoment = 0, peakPush = 0, pullPercent = 0, residualPercent = 0;
   std::size_t pullSite = 0;
   for (int k = 0; k < N; ++k) {
     Eigen::VectorXd q = Eigen::VectorXd::Zero(model.nq);
@@ -376,7 +392,7 @@ MotImportResult importMot(const std::string& ikPath, const std::string& grfPath,
       fz[i][k] = -f[i].z();   // the vertical force pushes the foot up, along -z
       moment += r_AS_G[i].cross(f[i]);
     }
-    R.max_moment_residual = std::max(R.max_moment_residual, (moment - M_A_G).norm());
+    if ((moment - M_A_G).norm() > R.max_moment_residual) R.max_moment_residual = (moment - M_A_G).norm(), residualPercent = pct[k];
     peakMoment = std::max(peakMoment, M_A_G.norm());
     peakPush = std::max(peakPush, -F_G.z());
     for (std::size_t i = 0; i < nSites; ++i)
@@ -432,23 +448,14 @@ MotImportResult importMot(const std::string& ikPath, const std::string& grfPath,
       fmt("%+g X, belt speed %.4f m/s, COP travel relative to the foot %.4f m.", d, R.belt_speed, R.cop_travel);
   const std::string folded = foldedRegionsText(map);
   if (!folded.empty()) L.description += " " + folded;
-  // Only sites on one line leave a residual (spread()); rounding stays far below this.
-  const bool collinear = R.max_moment_residual > 1e-9 * peakMoment;
-  const std::string lost = "The contact sites lie on one line, and forces at them carry no moment about it: up to " +
-                           fmt("%.3g", R.max_moment_residual) +
-                           " N m of the moment about the ankle (its part about that line) is left out.";
-  if (collinear) L.description += " " + lost;
-  // A site that pulls harder than the whole measured force pushes is no contact: the
-  // sites are too narrow across for the moment, and the forces between the foot's
-  // segments (hence the torques of the joints between the sites) are not to be trusted.
-  const bool hauls = R.max_site_pull > peakPush;
-  const std::string haul = "Site " + model.sites[pullSite].name + " pulls the foot down with up to " +
-                           fmt("%.0f N (at %.0f %% of the span)", R.max_site_pull, pullPercent) +
-                           ", more than the whole measured force pushes it up (" + fmt("%.0f N", peakPush) +
-                           "): the sites lie too close to one line to carry the measured moment about the ankle with "
-                           "forces of its size, so the forces they share between the foot's segments, and the torques "
-                           "of the joints between those segments, are not to be trusted.";
-  if (hauls) L.description += " " + haul;
+  // Only a moment axis spread() leaves out makes a residual; rounding stays far below this.
+  const bool leftOut = R.max_moment_residual > 1e-9 * peakMoment;
+  const std::string lost =
+      "The contact sites cannot carry the whole measured moment about the ankle: about an axis along which they lie "
+      "on or near one line, only a site pulling the foot down harder than the floor pushes it up could. Up to " +
+      fmt("%.3g", R.max_moment_residual) + " N m of the moment (at " + fmt("%.0f %%", residualPercent) +
+      " of the span) is left out about such axes.";
+  if (leftOut) L.description += " " + lost;
   L.sources = {ikName + " (FNV-1a " + fnv1a64Hex(ikText) + ")", grfName + " (FNV-1a " + fnv1a64Hex(grfText) + ")",
                "model " + model.name + " (" + (model.anatomy_hash.empty() ? baseName(modelFile) : "anatomy FNV-1a " + model.anatomy_hash) + ")"};
 
@@ -476,11 +483,10 @@ MotImportResult importMot(const std::string& ikPath, const std::string& grfPath,
            (!plate.ty ? plate.torquePrefix + "y " : "") + "column: taken as 0\n";
   if (!folded.empty()) rep += "  note: " + folded + "\n";
   rep += fmt("  moment about the ankle up to %.1f N m, kept by the spread to %.2g N m\n", peakMoment, R.max_moment_residual);
-  if (collinear) rep += "  note: " + lost + "\n";
+  if (leftOut) rep += "  note: " + lost + "\n";
   if (R.max_site_pull > 0)
     rep += "  largest pull of a site: " + fmt("%.1f N", R.max_site_pull) + " (" + model.sites[pullSite].name +
            fmt(", at %.0f %%); the largest push of the floor: %.0f N\n", pullPercent, peakPush);
-  if (hauls) rep += "  warning: " + haul + "\n";
   if (L.body_mass > 0) rep += fmt("  body mass %.1f kg (", L.body_mass) + L.body_mass_source + ")\n";
   return R;
 }

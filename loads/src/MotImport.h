@@ -35,8 +35,11 @@
 // to the sites' peak_grf) gives each site its share of the force vector; a least-norm
 // correction, weighted by the shares, then moves force between the sites until their
 // moment about the ankle (the base body's origin) equals the measured one,
-// (P - A) x F + M_free. The total force is the measured one by construction. Sites on
-// one line cannot carry the moment about it; that part is left out, and said so.
+// (P - A) x F + M_free. The total force is the measured one by construction. A moment
+// axis the sites cannot carry is left out, and said so: sites on one line carry none
+// about it, and sites near one line (the Gilchrist foot's midline) only with couples in
+// which a site pulls the foot down harder than the floor pushes it up; no imported site
+// ever does that.
 #include <string>
 #include <vector>
 

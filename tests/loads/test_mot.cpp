@@ -79,6 +79,8 @@ void expectError(F&& f, const std::string& file, const std::string& where, const
 // The model's joint angles of one sample, in the model's q.
 Eigen::VectorXd poseAt(const Sample& s, const Model& m) {
   Eigen::VectorXd q = Eigen::VectorXd::Zero(m.nq);
+  for (const footmbs::Joint& j : m.joints)
+    if (j.type == footmbs::JointType::Free) q[j.q_index] = 1;   // identity quaternion, as the importer poses it
   for (const auto& [joint, v] : s.q) q[m.joints[m.jointIndex(joint)].q_index] = v;
   return q;
 }
@@ -193,6 +195,16 @@ Model withoutRegion(const std::string& region) {
   return m;
 }
 
+// The default model with two sites only, TCN (heel) and 3T (a head): on one line.
+Model heelAndBall() {
+  Model m = model();
+  m.sites.erase(std::remove_if(m.sites.begin(), m.sites.end(),
+                               [](const footmbs::ContactSite& s) { return s.name != "TCN" && s.name != "3T"; }),
+                m.sites.end());
+  REQUIRE(m.sites.size() == 2);
+  return m;
+}
+
 // The sites of an import onto `m` against the designed data, sample by sample: the
 // whole force, and its moment about the ankle. The centre of pressure (docs/loads.md):
 // s, its heel-to-toe-off travel relative to the foot, on the line through the regions'
@@ -262,8 +274,8 @@ void checkSpread(const Model& m, const MotImportResult& R, bool collinear) {
   if (collinear) {
     CHECK(lost > 1);
     CHECK(R.max_moment_residual >= lost * (1 - 1e-9));
-    CHECK(R.report.find("lie on one line") != std::string::npos);
-    CHECK(R.loads.description.find("lie on one line") != std::string::npos);
+    CHECK(R.report.find("is left out about such axes") != std::string::npos);
+    CHECK(R.loads.description.find("is left out about such axes") != std::string::npos);
   }
 }
 
@@ -291,12 +303,40 @@ TEST_CASE("import: a region without sites gives its share, and its place on the 
 
 TEST_CASE("import: a heel-and-ball foot keeps the force and the moment it can carry, and says what it leaves out",
           "[mot][import]") {
-  Model m = model();
-  m.sites.erase(std::remove_if(m.sites.begin(), m.sites.end(),
-                               [](const footmbs::ContactSite& s) { return s.name != "TCN" && s.name != "3T"; }),
-                m.sites.end());
-  REQUIRE(m.sites.size() == 2);
+  const Model m = heelAndBall();
   checkSpread(m, importMot(ikFile(), grfFile(), m, "two-sites.json", {}), true);
+}
+
+TEST_CASE("import: sites near one line leave out the moment they could carry only by pulling harder than the floor pushes",
+          "[mot][import]") {
+  // The heel-and-ball foot with a third site 1 mm lateral of the ball: the three lie
+  // near one line, and the COP's 1.5 cm lateral travel about it would take couples
+  // fifteen times the force.
+  Model m = heelAndBall();
+  footmbs::ContactSite near = m.sites[1];
+  near.name = "3T_lateral";
+  near.p_BoS_B += Vec3(0, 0.001, 0);
+  m.sites.push_back(near);
+  const MotImportResult R = importMot(ikFile(), grfFile(), m, "near-line.json", {});
+  const ft::Lateral lat;
+  for (int k = 0; k <= 100; ++k) {
+    const double t = 0.5 + k / 100.0 * 0.8;
+    INFO("at " << k << " %");
+    const Resultant res = resultant(R.loads, k, m);
+    const Vec3 F(ft::forceX(ft::kRightStances, t), ft::forceZ(ft::kRightStances, t, lat), -ft::force(ft::kRightStances, t));
+    for (int a = 0; a < 3; ++a) CHECK_THAT(res.force[a], WithinAbs(F[a], 1e-6));
+    // No site pulls the foot down harder than the floor pushes it up (the files' 10
+    // digits: 1e-9 of the stance's force).
+    for (const auto& [site, grf] : sample(R.loads, k).grf) {
+      INFO(site);
+      CHECK(-grf <= -F.z() + 1e-9 * ft::kForceAmp);
+    }
+  }
+  // What is left out is said, with its size; on the default foot nothing is.
+  CHECK(R.max_moment_residual > 1);
+  CHECK(R.report.find("is left out about such axes") != std::string::npos);
+  CHECK(R.loads.description.find("is left out about such axes") != std::string::npos);
+  CHECK(import(grfFile()).report.find("is left out") == std::string::npos);
 }
 
 TEST_CASE("import: where the foot stands on the plate changes nothing; its lateral motion and free moment do",

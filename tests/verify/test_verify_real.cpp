@@ -1,7 +1,8 @@
 // Real gait data: subject01's three right stances (../shared/data), imported onto the
 // default foot and verified with derived torques, exit 0, with ankle moments of the size
 // gait studies publish and no jump at any stance edge; the first stance on the seed's
-// other three feet too, where a missing region and a narrow sole are said, not hidden.
+// other three feet too, where a missing region and a sole too narrow for the measured
+// moment are said, not hidden.
 #include <catch2/catch.hpp>
 
 #include <cstdlib>
@@ -74,11 +75,11 @@ TEST_CASE("real gait: subject01's first stance on the seed's other feet") {
   struct Foot {
     const char* name;
     bool ankle;      // a TC joint (Gilchrist's foot hangs free from the leg's wrench)
-    bool narrow;     // sites along the midline only: the spread builds couples
+    bool leftOut;    // sites on or near one line: part of the moment cannot be carried
     const char* note;
   };
   for (const Foot& foot : {Foot{"gilchrist-winter-1996", false, true, nullptr},
-                           Foot{"guenther-1997", true, false, "has no toes site"},
+                           Foot{"guenther-1997", true, true, "has no toes site"},
                            Foot{"morlock-1989", true, false, nullptr}}) {
     INFO(foot.name);
     const std::string anatomy = std::string("anatomy/") + foot.name + ".json", loads = dir + "/" + foot.name + ".json";
@@ -89,18 +90,16 @@ TEST_CASE("real gait: subject01's first stance on the seed's other feet") {
     INFO(imp.out << imp.err);
     REQUIRE(imp.status == 0);
     if (foot.note) CHECK(imp.out.find(foot.note) != std::string::npos);
+    CHECK((imp.out.find("is left out about such axes") != std::string::npos) == foot.leftOut);
     const VerifyRun r = runVerify(anatomy, std::string("real-feet-") + foot.name, "--loads " + shellQuote(loads));
     INFO(r.cli.out << r.cli.err);
     CHECK(r.cli.status == 0);
-    bool pulls = false;
     for (const auto& f : r.results["findings"]) {
       INFO(f.dump());
       CHECK(f["severity"] != "error");
-      pulls = pulls || f["code"] == "site-pull";
+      // The import never lets a site pull harder than the floor pushes.
+      CHECK(f["code"] != "site-pull");
     }
-    // Only the foot whose sites lie along one line needs pulls beyond the measured force.
-    CHECK(pulls == foot.narrow);
-    CHECK(pulls == (imp.out.find("warning: Site") != std::string::npos));
     checkProse(r.results);
     CHECK(smallestMargin(r.results) > 10);
     if (!foot.ankle) continue;
