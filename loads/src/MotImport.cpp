@@ -171,8 +171,8 @@ std::vector<Vec3> spread(const std::vector<Vec3>& r_AS_G, const std::vector<doub
   // The shares already sum to F: only the moment rows have a right-hand side.
   const Vec3 bM = (M_A_G - p_AC_G.cross(F) - m0_C) / reach;
   const Eigen::Matrix<double, 6, 6> G = A * w.asDiagonal() * A.transpose();
-  const Mat3 GFF = G.topLeftCorner<3, 3>(), GFM = G.topRightCorner<3, 3>(), GMM = G.bottomRightCorner<3, 3>();
-  const Mat3 GFFinvGFM = GFF.ldlt().solve(GFM);   // G_FF = (sum w) 1: never singular
+  const Mat3 GFM = G.topRightCorner<3, 3>(), GMM = G.bottomRightCorner<3, 3>();
+  const Mat3 GFFinvGFM = GFM / G(0, 0);   // G_FF = (sum of w) 1, w > 0
   const Mat3 S = GMM - GFM.transpose() * GFFinvGFM;
   const Eigen::SelfAdjointEigenSolver<Mat3> eig(S);   // ascending: the weakest axis first
   const Vec3 sigma = eig.eigenvalues(), y = eig.eigenvectors().transpose() * bM;

@@ -5,6 +5,7 @@
 #include <catch2/catch.hpp>
 
 #include "generator/common/NumberText.h"
+#include "tests/verify/AnkleMoment.h"
 #include "tests/verify/Prose.h"
 #include "tests/verify/VerifyRun.h"
 
@@ -86,13 +87,9 @@ TEST_CASE("default anatomy and loads: every criterion holds with a margin of ten
 TEST_CASE("default run: the derived torques have the size of published walking moments") {
   const Json& res = defaultRun().results;
   const Json& t = res["stance"]["torques"];
-  REQUIRE(t.contains("body_mass"));
-  // Peak ankle plantarflexor moment of normal walking: about 1.2-1.6 N m/kg (Winter
-  // 2009, ch. 5), late in stance; a small dorsiflexor moment at heel strike only.
-  const double perKg = -val(t["peaks"]["TC"]["min"]) / val(t["body_mass"]);
-  INFO("TC " << perKg << " N m/kg");
-  CHECK(perKg > 1.2);
-  CHECK(perKg < 1.6);
+  // Peak ankle plantarflexor moment of normal walking, late in stance; a small
+  // dorsiflexor moment at heel strike only.
+  checkAnkleMomentPerKg(res);
   CHECK(val(t["peaks"]["TC"]["min_at"]) > 60);
   CHECK(val(t["peaks"]["TC"]["min_at"]) < 90);
   CHECK(val(t["peaks"]["TC"]["max"]) / val(t["body_mass"]) < 0.3);

@@ -9,6 +9,7 @@
 #include <filesystem>
 
 #include "generator/common/NumberText.h"
+#include "tests/verify/AnkleMoment.h"
 #include "tests/verify/Prose.h"
 #include "tests/verify/VerifyRun.h"
 
@@ -26,6 +27,33 @@ std::string subjectData() {
   return "";
 }
 
+// `loads import-mot` of subject01's files with `options`, into `loads`; its stdout.
+std::string importSubject(const std::string& data, const std::string& options, const std::string& loads,
+                          const std::string& tag) {
+  const CliRun imp = runCli("loads import-mot " + shellQuote(data + "/subject01_walk1_ik.mot") + " " +
+                                shellQuote(data + "/subject01_walk1_grf.mot") + " " + options + " -o " + shellQuote(loads),
+                            tag);
+  INFO(imp.out << imp.err);
+  REQUIRE(imp.status == 0);
+  return imp.out;
+}
+
+// verify of `anatomy` under `loads`: exit 0, no error and no finding `absent`, every
+// sentence whole, every margin above 10.
+VerifyRun verifyClean(const std::string& anatomy, const std::string& tag, const std::string& loads, const char* absent) {
+  VerifyRun r = runVerify(anatomy, tag, "--loads " + shellQuote(loads));
+  INFO(r.cli.out << r.cli.err);
+  CHECK(r.cli.status == 0);
+  for (const auto& f : r.results["findings"]) {
+    INFO(f.dump());
+    CHECK(f["severity"] != "error");
+    CHECK(f["code"] != absent);
+  }
+  checkProse(r.results);
+  CHECK(smallestMargin(r.results) > 10);
+  return r;
+}
+
 }  // namespace
 
 TEST_CASE("real gait: each of subject01's three stances verifies clean on the default foot") {
@@ -35,33 +63,14 @@ TEST_CASE("real gait: each of subject01's three stances verifies clean on the de
   for (int stance = 1; stance <= 3; ++stance) {
     INFO("stance " << stance);
     const std::string loads = dir + "/stance" + std::to_string(stance) + ".json";
-    const CliRun imp = runCli("loads import-mot " + shellQuote(data + "/subject01_walk1_ik.mot") + " " +
-                                  shellQuote(data + "/subject01_walk1_grf.mot") + " --stance " + std::to_string(stance) +
-                                  " -o " + shellQuote(loads),
-                              "real-import-" + std::to_string(stance));
-    INFO(imp.out << imp.err);
-    REQUIRE(imp.status == 0);
-    const VerifyRun r = runVerify("anatomy/scott-winter-1993.json", "real-" + std::to_string(stance),
-                                  "--loads " + shellQuote(loads));
-    INFO(r.cli.out << r.cli.err);
-    CHECK(r.cli.status == 0);
-    for (const auto& f : r.results["findings"]) {
-      INFO(f.dump());
-      CHECK(f["severity"] != "error");
-      CHECK(f["code"] != "curve-jump");
-    }
-    checkProse(r.results);
-    CHECK(smallestMargin(r.results) > 10);
-    // The derived ankle moment: 1.2-1.6 N m/kg plantarflexor late in stance in normal
-    // walking (Winter 2009, ch. 5); the body mass is the data's own (72.8 kg).
+    importSubject(data, "--stance " + std::to_string(stance), loads, "real-import-" + std::to_string(stance));
+    const VerifyRun r = verifyClean("anatomy/scott-winter-1993.json", "real-" + std::to_string(stance), loads, "curve-jump");
+    // The body mass is the data's own (72.8 kg).
     const Json& t = r.results["stance"]["torques"];
     REQUIRE(t.contains("body_mass"));
     CHECK(t["body_mass_from"] == "loads");
     CHECK_THAT(numberFromJson(t["body_mass"]), Catch::Matchers::WithinAbs(72.8, 0.3));
-    const double perKg = -numberFromJson(t["peaks"]["TC"]["min"]) / numberFromJson(t["body_mass"]);
-    INFO("TC peak " << perKg << " N m/kg");
-    CHECK(perKg > 1.2);
-    CHECK(perKg < 1.6);
+    checkAnkleMomentPerKg(r.results);
     const std::string md = slurp(r.dir + "/report.md");
     CHECK(md.find("## Joint torques") != std::string::npos);
     CHECK(md.find("max τ (N m/kg)") != std::string::npos);
@@ -83,30 +92,11 @@ TEST_CASE("real gait: subject01's first stance on the seed's other feet") {
                            Foot{"morlock-1989", true, false, nullptr}}) {
     INFO(foot.name);
     const std::string anatomy = std::string("anatomy/") + foot.name + ".json", loads = dir + "/" + foot.name + ".json";
-    const CliRun imp = runCli("loads import-mot " + shellQuote(data + "/subject01_walk1_ik.mot") + " " +
-                                  shellQuote(data + "/subject01_walk1_grf.mot") + " --model " + anatomy + " -o " +
-                                  shellQuote(loads),
-                              std::string("real-feet-import-") + foot.name);
-    INFO(imp.out << imp.err);
-    REQUIRE(imp.status == 0);
-    if (foot.note) CHECK(imp.out.find(foot.note) != std::string::npos);
-    CHECK((imp.out.find("is left out about such axes") != std::string::npos) == foot.leftOut);
-    const VerifyRun r = runVerify(anatomy, std::string("real-feet-") + foot.name, "--loads " + shellQuote(loads));
-    INFO(r.cli.out << r.cli.err);
-    CHECK(r.cli.status == 0);
-    for (const auto& f : r.results["findings"]) {
-      INFO(f.dump());
-      CHECK(f["severity"] != "error");
-      // The import never lets a site pull harder than the floor pushes.
-      CHECK(f["code"] != "site-pull");
-    }
-    checkProse(r.results);
-    CHECK(smallestMargin(r.results) > 10);
-    if (!foot.ankle) continue;
-    const Json& t = r.results["stance"]["torques"];
-    const double perKg = -numberFromJson(t["peaks"]["TC"]["min"]) / numberFromJson(t["body_mass"]);
-    INFO("TC peak " << perKg << " N m/kg");
-    CHECK(perKg > 1.2);
-    CHECK(perKg < 1.6);
+    const std::string out = importSubject(data, "--model " + anatomy, loads, std::string("real-feet-import-") + foot.name);
+    if (foot.note) CHECK(out.find(foot.note) != std::string::npos);
+    CHECK((out.find("is left out about such axes") != std::string::npos) == foot.leftOut);
+    // The import never lets a site pull harder than the floor pushes.
+    const VerifyRun r = verifyClean(anatomy, std::string("real-feet-") + foot.name, loads, "site-pull");
+    if (foot.ankle) checkAnkleMomentPerKg(r.results);
   }
 }
